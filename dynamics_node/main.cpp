@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
       ->excludes(modalOpt);
   railcosim::app::NodeOptions node;
   railcosim::app::addNodeOptions(cli, node, "dynamics", false);
+  railcosim::app::addSolverNodeOptions(cli, node);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

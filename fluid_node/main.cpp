@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
       ->excludes(standaloneOpt);
   railcosim::app::NodeOptions node;
   railcosim::app::addNodeOptions(cli, node, "fluid", false);
+  railcosim::app::addSolverNodeOptions(cli, node);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,10 +8,13 @@
 // of the same body count; ping waits for it and records the round trip. Same QoS as the
 // coupling data topics (common/dds/Participant.cpp). Prints "median_us p99_us count".
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <iostream>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -30,30 +33,57 @@ using railcosim::dds::TopicKind;
 
 namespace {
 
-/// Pong side: answers every ping from the listener thread.
+/// Pong side: answers every ping from the listener thread, or (--answer main) queues it for the
+/// main thread as the solver nodes do, which adds one thread hand-off per round trip.
 class Ponger final : public fdds::DataReaderListener {
  public:
-  explicit Ponger(fdds::DataWriter* w) : writer_(w) {}
+  Ponger(fdds::DataWriter* w, bool onListener) : writer_(w), onListener_(onListener) {}
   void on_data_available(fdds::DataReader* r) override {
     railcosim::msg::BodyKinematics in;
     fdds::SampleInfo info;
     while (r->take_next_sample(&in, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      railcosim::msg::AeroLoads out;
-      out.header(in.header());
-      out.bodies().resize(in.bodies().size());
-      for (std::size_t b = 0; b < in.bodies().size(); ++b) {
-        out.bodies()[b].body(static_cast<uint32_t>(b));
-        out.bodies()[b].force()[2] = -in.bodies()[b].acc()[2];
+      if (onListener_) {
+        answer(in);
+      } else {
+        std::lock_guard<std::mutex> lock(m_);
+        queue_.push_back(in);
+        cv_.notify_all();
       }
-      writer_->write(&out);
-      if (in.header().iteration() == 0xFFFFFFFEu) done = true;
     }
   }
-  bool done = false;
+  /// Main-thread loop of --answer main: answers queued pings until the last one or the deadline.
+  void serve(std::chrono::steady_clock::time_point until) {
+    std::unique_lock<std::mutex> lock(m_);
+    while (!done && std::chrono::steady_clock::now() < until) {
+      if (!cv_.wait_until(lock, until, [&] { return !queue_.empty(); })) break;
+      const railcosim::msg::BodyKinematics in = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      answer(in);
+      lock.lock();
+    }
+  }
+  std::atomic<bool> done{false};
 
  private:
+  void answer(const railcosim::msg::BodyKinematics& in) {
+    railcosim::msg::AeroLoads out;
+    out.header(in.header());
+    out.bodies().resize(in.bodies().size());
+    for (std::size_t b = 0; b < in.bodies().size(); ++b) {
+      out.bodies()[b].body(static_cast<uint32_t>(b));
+      out.bodies()[b].force()[2] = -in.bodies()[b].acc()[2];
+    }
+    writer_->write(&out);
+    if (in.header().iteration() == 0xFFFFFFFEu) done = true;
+  }
+
   fdds::DataWriter* writer_;
+  bool onListener_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<railcosim::msg::BodyKinematics> queue_;
 };
 
 /// Ping side: the listener records the answer's step and notifies the waiting main thread.
@@ -78,12 +108,14 @@ class Pinger final : public fdds::DataReaderListener {
 
 int main(int argc, char** argv) {
   CLI::App cli{"railcosim DDS ping-pong baseline"};
-  std::string role, runId, transport = "shm";
+  std::string role, runId, transport = "shm", answerOn = "listener";
   int domain = 0, count = 5000, bodies = 3;
   cli.add_option("--role", role, "ping | pong")->required()->check(CLI::IsMember({"ping", "pong"}));
   cli.add_option("--run-id", runId, "partition")->required();
   cli.add_option("--domain", domain)->check(CLI::Range(0, 232));
   cli.add_option("--transport", transport)->check(CLI::IsMember({"shm", "udp"}));
+  cli.add_option("--answer", answerOn, "pong answers on the listener thread or the main thread")
+      ->check(CLI::IsMember({"listener", "main"}));
   cli.add_option("--count", count)->check(CLI::Range(10, 10000000));
   cli.add_option("--bodies", bodies)->check(CLI::Range(1, 32));
   CLI11_PARSE(cli, argc, argv);
@@ -98,13 +130,17 @@ int main(int argc, char** argv) {
     if (role == "pong") {
       fdds::DataWriter* w =
           p.publisher()->create_datawriter(pongTopic, p.writerQos(TopicKind::Data));
-      Ponger ponger(w);
+      Ponger ponger(w, answerOn == "listener");
       fdds::DataReader* r =
           p.subscriber()->create_datareader(pingTopic, p.readerQos(TopicKind::Data), &ponger);
       if (w == nullptr || r == nullptr) throw railcosim::dds::DdsError("pong entities");
       const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-      while (!ponger.done && std::chrono::steady_clock::now() < until) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (answerOn == "main") {
+        ponger.serve(until);
+      } else {
+        while (!ponger.done && std::chrono::steady_clock::now() < until) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       r->set_listener(nullptr);

@@ -53,6 +53,13 @@ void addNodeOptions(CLI::App& app, NodeOptions& o, const std::string& defaultNam
       ->capture_default_str();
 }
 
+void addSolverNodeOptions(CLI::App& app, NodeOptions& o) {
+  app.add_option("--answer-on", o.answerOn,
+                 "thread that answers a sub-iteration: listener (the DDS thread that delivers "
+                 "it, lowest latency) | main (DDS keeps receiving during a long advance)")
+      ->capture_default_str();
+}
+
 dds::DdsSettings toDdsSettings(const NodeOptions& o) {
   dds::DdsSettings s;
   if (o.domain < 0 || o.domain > 232) {
@@ -69,6 +76,9 @@ dds::DdsSettings toDdsSettings(const NodeOptions& o) {
       throw config::ConfigError("--run-id '" + o.runId +
                                 "': only letters, digits, '-', '_' and '.' are allowed");
     }
+  }
+  if (o.answerOn != "listener" && o.answerOn != "main") {
+    throw config::ConfigError("--answer-on '" + o.answerOn + "': allowed listener, main");
   }
   if (!(o.startupTimeout_s > 0) || !(o.idleTimeout_s > 0) || !(o.peerTimeout_s > 0)) {
     throw config::ConfigError("timeouts must be positive numbers of seconds");

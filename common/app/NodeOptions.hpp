@@ -16,17 +16,21 @@ struct NodeOptions {
   int domain = 0;                 ///< DDS domain id
   std::string transport = "shm";  ///< shm | udp | ds
   std::string discoveryServer = "127.0.0.1:11811";
-  std::string profiles;            ///< XML profiles file (default: the repository's)
-  std::string logLevel = "info";   ///< trace | debug | info | warn | error
-  double startupTimeout_s = 60.0;  ///< waiting for the case / for peers
-  double idleTimeout_s = 600.0;    ///< waiting for the coupler's next command
-  double peerTimeout_s = 2.5;      ///< heartbeat silence after which a peer counts as lost
+  std::string profiles;               ///< XML profiles file (default: the repository's)
+  std::string logLevel = "info";      ///< trace | debug | info | warn | error
+  double startupTimeout_s = 60.0;     ///< waiting for the case / for peers
+  double idleTimeout_s = 600.0;       ///< waiting for the coupler's next command
+  double peerTimeout_s = 2.5;         ///< heartbeat silence after which a peer counts as lost
+  std::string answerOn = "listener";  ///< thread that answers a sub-iteration: listener | main
 };
 
 /// Adds the shared options to app; defaults come from RAILCOSIM_RUN_ID / RAILCOSIM_DOMAIN /
 /// RAILCOSIM_TRANSPORT when set. runIdRequired: the option must be given (or the variable set).
 void addNodeOptions(CLI::App& app, NodeOptions& options, const std::string& defaultName,
                     bool runIdRequired);
+
+/// Adds the options of the fluid and dynamics roles (dds::SolverNode), e.g. --answer-on.
+void addSolverNodeOptions(CLI::App& app, NodeOptions& options);
 
 /// Validates the parsed options (throws config::ConfigError) and builds the DDS settings.
 dds::DdsSettings toDdsSettings(const NodeOptions& options);

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -19,14 +20,24 @@ namespace railcosim::dds {
 
 /// RAII typed DataReader that queues every valid sample and notifies an Inbox.
 ///
-/// The DDS listener thread only moves samples into the queue; the owner's main thread takes them
-/// with takeFirst()/takeAll(). The queue is bounded (oldest dropped, counted in dropped()).
+/// The DDS listener thread moves samples into the queue; the owner's main thread takes them with
+/// takeFirst()/takeAll(). The queue is bounded (oldest dropped, counted in dropped()).
+///
+/// An optional direct handler sees every sample first, on the listener thread; if it returns
+/// true it has consumed the sample (it is not queued). dds::SolverNode uses it to answer a
+/// sub-iteration without a thread hand-off (docs/decisions.md §9); the handler must not block.
 template <class T>
 class Reader final : public eprosima::fastdds::dds::DataReaderListener {
  public:
+  using DirectHandler = std::function<bool(const T&)>;
+
   Reader(Participant& participant, const std::string& name, TopicKind kind, Inbox& inbox,
-         std::size_t maxQueued = 4096)
-      : participant_(participant), name_(name), inbox_(inbox), maxQueued_(maxQueued) {
+         DirectHandler direct = {}, std::size_t maxQueued = 4096)
+      : participant_(participant),
+        name_(name),
+        inbox_(inbox),
+        direct_(std::move(direct)),
+        maxQueued_(maxQueued) {
     reader_ = participant_.subscriber()->create_datareader(participant_.topic<T>(name),
                                                            participant_.readerQos(kind), this);
     if (reader_ == nullptr) throw DdsError("cannot create a reader on " + name);
@@ -96,6 +107,10 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
     bool any = false;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      if (direct_ && direct_(sample)) {
+        ++received_;
+        continue;
+      }
       std::lock_guard<std::mutex> lock(mutex_);
       if (queue_.size() >= maxQueued_) {
         queue_.pop_front();
@@ -117,6 +132,7 @@ class Reader final : public eprosima::fastdds::dds::DataReaderListener {
   Participant& participant_;
   std::string name_;
   Inbox& inbox_;
+  const DirectHandler direct_;
   std::size_t maxQueued_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   mutable std::mutex mutex_;

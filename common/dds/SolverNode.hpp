@@ -2,8 +2,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -46,6 +49,12 @@ struct RoleTraits<core::DynamicsModel> {
   static constexpr msg::NodeRole kRole = msg::ROLE_DYNAMICS;
 };
 
+/// Which thread answers a sub-iteration (docs/decisions.md §9).
+enum class AnswerThread {
+  Listener,  ///< the DDS thread that delivers the sample (no hand-off; the default)
+  Main,      ///< the node's main thread (one hand-off; DDS keeps receiving during advance())
+};
+
 /// Options of a solver node's protocol adapter.
 struct SolverNodeOptions {
   DdsSettings dds;
@@ -53,6 +62,7 @@ struct SolverNodeOptions {
   std::chrono::milliseconds startupTimeout{60000};  ///< waiting for the case
   std::chrono::milliseconds idleTimeout{600000};    ///< waiting for the coupler's next command
   std::chrono::milliseconds peerTimeout{2500};      ///< coupler heartbeat silence = coupler lost
+  AnswerThread answerOn = AnswerThread::Listener;
 };
 
 /// Exit codes of the solver nodes (docs/protocol.md).
@@ -71,10 +81,18 @@ enum class NodeExit : int {
 /// then answers every (step, iteration) exactly once from the step's checkpoint, emits channels
 /// on ACCEPT_STEP and ends on FINISH or ABORT. Every wait has a timeout; losing the coupler's
 /// heartbeat ends the node.
+///
+/// Threads: the protocol state and the model are guarded by one mutex (work_). BEGIN_STEP,
+/// ACCEPT_STEP and the applied samples are handled either directly on the DDS listener thread
+/// that delivers them (AnswerThread::Listener, when the mutex is free and nothing older is
+/// queued) or by the main thread from the readers' queues; both paths run the same handlers, so
+/// the order of the protocol is the same. The main thread alone supervises (stop signal, coupler
+/// heartbeat, idle timeout) and ends the run (FINISH, ABORT, errors).
 template <class Model>
 class SolverNode {
  public:
   using Traits = RoleTraits<Model>;
+  using InMsg = typename Traits::InMsg;
   using Factory =
       std::function<std::unique_ptr<Model>(const std::string& caseText, const std::string& name)>;
 
@@ -86,9 +104,23 @@ class SolverNode {
 
  private:
   using Clock = std::chrono::steady_clock;
+  /// A failure found while handling a sample, ended by the main thread through fail().
+  struct Failure {
+    NodeExit code;
+    std::string message;
+  };
+
   int fail(NodeExit code, const std::string& message);
   bool couplerLost() const;
-  void handleInput(const typename Traits::InMsg& m);
+  // The handlers below require work_ to be held.
+  bool processable(const InMsg& m) const;
+  void handleControl(const msg::StepControl& c);
+  void handleInput(const InMsg& m);
+  void answer(const InMsg& m);
+  // Listener-thread entry points (AnswerThread::Listener): true = handled, false = queue it.
+  bool directControl(const msg::StepControl& c);
+  bool directInput(const InMsg& m);
+  bool directAllowed() const;
 
   SolverNodeOptions options_;
   Factory factory_;
@@ -99,31 +131,43 @@ class SolverNode {
   std::unique_ptr<PeerDirectory> peers_;
   std::unique_ptr<Reader<msg::CaseDescription>> caseReader_;
   std::unique_ptr<Reader<msg::StepControl>> control_;
-  std::unique_ptr<Reader<typename Traits::InMsg>> input_;
+  std::unique_ptr<Reader<InMsg>> input_;
   std::unique_ptr<Writer<typename Traits::OutMsg>> output_;
   std::unique_ptr<Writer<msg::ChannelCatalog>> catalog_;
   std::unique_ptr<Writer<msg::ChannelSample>> channels_;
   std::unique_ptr<Model> model_;
   const std::atomic<bool>* stop_ = nullptr;
 
+  // Guarded by work_ once the node is ready (before that only the main thread runs).
+  mutable std::mutex work_;
+  bool ready_ = false;  ///< READY published: the direct path may run
+  std::optional<Failure> failure_;
   std::string coupler_;
   std::size_t bodies_ = 0;
   bool inStep_ = false;
   bool advanced_ = false;
   std::set<std::uint32_t> answered_;
   core::StepInfo step_;
-  std::string error_;
+  Clock::time_point lastWork_ = Clock::now();  ///< end of the last handled command or sample
+  std::atomic<std::uint64_t> version_{0};      ///< bumped by every handled command or sample
 };
 
 template <class Model>
 bool SolverNode<Model>::couplerLost() const {
   if (coupler_.empty()) return false;
+  // While the listener thread works on a sample it delivers no heartbeats either: count the
+  // silence from the end of the last piece of work at the earliest.
+  if (Clock::now() - lastWork_ < options_.peerTimeout) return false;
   return !peers_->lost({coupler_}, options_.peerTimeout).empty();
 }
 
 template <class Model>
 int SolverNode<Model>::fail(NodeExit code, const std::string& message) {
   spdlog::error("{}", message);
+  {
+    std::lock_guard<std::mutex> lock(work_);
+    if (!failure_) failure_ = Failure{code, message};  // the direct path stops here
+  }
   if (status_) status_->set(msg::STATE_ERROR, message);
   if (!control_ || code == NodeExit::CouplerLost || code == NodeExit::Interrupted) {
     return static_cast<int>(code);
@@ -135,6 +179,7 @@ int SolverNode<Model>::fail(NodeExit code, const std::string& message) {
                       [&] { return control_->queued() > 0; });
     while (auto c = control_->takeNext()) {
       if (c->action() == msg::ABORT || c->action() == msg::FINISH) {
+        std::lock_guard<std::mutex> lock(work_);
         if (model_) model_->finish(true);
         return static_cast<int>(code);
       }
@@ -146,7 +191,61 @@ int SolverNode<Model>::fail(NodeExit code, const std::string& message) {
 }
 
 template <class Model>
-void SolverNode<Model>::handleInput(const typename Traits::InMsg& m) {
+bool SolverNode<Model>::processable(const InMsg& m) const {
+  return m.header().iteration() == msg::INITIAL_ITERATION ||
+         (inStep_ && m.header().step() == step_.step);
+}
+
+template <class Model>
+void SolverNode<Model>::handleControl(const msg::StepControl& c) {
+  lastWork_ = Clock::now();
+  if (c.action() == msg::BEGIN_STEP) {
+    step_ = core::StepInfo{c.header().step(), 0, c.header().time_s(), c.dt_s()};
+    model_->saveCheckpoint();
+    inStep_ = true;
+    advanced_ = false;
+    answered_.clear();
+    if (status_->state() != msg::STATE_RUNNING) status_->set(msg::STATE_RUNNING, "running");
+  } else if (c.action() == msg::ACCEPT_STEP) {
+    if (!inStep_ || c.header().step() != step_.step || !advanced_) {
+      failure_ = Failure{NodeExit::SampleRejected, "ACCEPT_STEP for step " +
+                                                       std::to_string(c.header().step()) +
+                                                       " without an answered sub-iteration of it"};
+      ++version_;
+      return;
+    }
+    model_->acceptStep(step_);
+    inStep_ = false;
+    msg::ChannelSample cs;
+    cs.header(makeHeader(options_.dds.runId, step_.step, c.header().iteration(), step_.endTime()));
+    cs.node(options_.nodeName);
+    cs.values(model_->channelValues());
+    channels_->write(cs);
+  }
+  lastWork_ = Clock::now();
+  ++version_;
+}
+
+template <class Model>
+void SolverNode<Model>::handleInput(const InMsg& m) {
+  lastWork_ = Clock::now();
+  try {
+    if (m.header().iteration() == msg::INITIAL_ITERATION) {
+      model_->setInitialInputs(fromMessage(m, bodies_, Traits::kInTopic));
+    } else {
+      answer(m);
+    }
+  } catch (const SampleError& e) {
+    failure_ = Failure{NodeExit::SampleRejected, std::string("rejected a sample: ") + e.what()};
+  } catch (const std::exception& e) {
+    failure_ = Failure{NodeExit::SampleRejected, std::string("model failure: ") + e.what()};
+  }
+  lastWork_ = Clock::now();
+  ++version_;
+}
+
+template <class Model>
+void SolverNode<Model>::answer(const InMsg& m) {
   const auto k = m.header().iteration();
   if (answered_.count(k) != 0) {
     spdlog::warn("{} ({}) received twice; answered once already", Traits::kInTopic,
@@ -176,6 +275,33 @@ void SolverNode<Model>::handleInput(const typename Traits::InMsg& m) {
 }
 
 template <class Model>
+bool SolverNode<Model>::directAllowed() const {
+  // Anything already queued is older than this sample: the main thread handles it first and
+  // this one after it, so the protocol order never depends on which thread ran.
+  return options_.answerOn == AnswerThread::Listener && ready_ && !failure_ &&
+         control_->queued() == 0 && input_->queued() == 0;
+}
+
+template <class Model>
+bool SolverNode<Model>::directControl(const msg::StepControl& c) {
+  if (c.action() != msg::BEGIN_STEP && c.action() != msg::ACCEPT_STEP) return false;
+  std::unique_lock<std::mutex> lock(work_, std::try_to_lock);
+  if (!lock.owns_lock() || !directAllowed()) return false;
+  handleControl(c);
+  if (failure_) inbox_->notify();
+  return true;
+}
+
+template <class Model>
+bool SolverNode<Model>::directInput(const InMsg& m) {
+  std::unique_lock<std::mutex> lock(work_, std::try_to_lock);
+  if (!lock.owns_lock() || !directAllowed() || !processable(m)) return false;
+  handleInput(m);
+  if (failure_) inbox_->notify();
+  return true;
+}
+
+template <class Model>
 int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   stop_ = &stop;
   const std::string& runId = options_.dds.runId;
@@ -185,10 +311,14 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   peers_ = std::make_unique<PeerDirectory>(*participant_, *inbox_);
   caseReader_ = std::make_unique<Reader<msg::CaseDescription>>(*participant_, topic::kCase,
                                                                TopicKind::Case, *inbox_);
-  control_ = std::make_unique<Reader<msg::StepControl>>(*participant_, topic::kControl,
-                                                        TopicKind::Control, *inbox_);
-  input_ = std::make_unique<Reader<typename Traits::InMsg>>(*participant_, Traits::kInTopic,
-                                                            TopicKind::Data, *inbox_);
+  // The direct handlers read control_ and input_: both exist before either can deliver, and
+  // ready_ stays false until the model is built.
+  control_ = std::make_unique<Reader<msg::StepControl>>(
+      *participant_, topic::kControl, TopicKind::Control, *inbox_,
+      [this](const msg::StepControl& c) { return control_ && input_ && directControl(c); });
+  input_ = std::make_unique<Reader<InMsg>>(
+      *participant_, Traits::kInTopic, TopicKind::Data, *inbox_,
+      [this](const InMsg& m) { return control_ && input_ && directInput(m); });
   output_ = std::make_unique<Writer<typename Traits::OutMsg>>(*participant_, Traits::kOutTopic,
                                                               TopicKind::Data);
   catalog_ = std::make_unique<Writer<msg::ChannelCatalog>>(*participant_, topic::kChannelCatalog,
@@ -221,6 +351,7 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
                                            ", this node " + std::to_string(msg::SCHEMA_VERSION));
   }
   peers_->poll();
+  std::unique_lock<std::mutex> lock(work_);
   for (const auto& p : peers_->byRole(msg::ROLE_COUPLER)) coupler_ = p.node;
 
   // 2. Configure.
@@ -228,11 +359,18 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   try {
     model_ = factory_(caseMsg->yaml_text(), caseMsg->case_name().to_string());
   } catch (const std::exception& e) {
+    lock.unlock();
     return fail(NodeExit::ConfigError, e.what());
   }
   const auto initial = model_->outputs();
   bodies_ = initial.size();
   const auto catalog = model_->channelCatalog();
+  if (catalog.size() > msg::MAX_CHANNELS) {
+    lock.unlock();
+    return fail(NodeExit::ConfigError, "the model declares " + std::to_string(catalog.size()) +
+                                           " channels; at most " +
+                                           std::to_string(msg::MAX_CHANNELS) + " are allowed");
+  }
   msg::ChannelCatalog cat;
   cat.header(makeHeader(runId, 0, msg::INITIAL_ITERATION, 0.0));
   cat.node(options_.nodeName);
@@ -241,11 +379,6 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
     ci.name(c.name);
     ci.unit(c.unit);
     cat.channels().push_back(ci);
-  }
-  if (catalog.size() > msg::MAX_CHANNELS) {
-    return fail(NodeExit::ConfigError, "the model declares " + std::to_string(catalog.size()) +
-                                           " channels; at most " +
-                                           std::to_string(msg::MAX_CHANNELS) + " are allowed");
   }
   catalog_->write(cat);
   output_->write(toMessage(initial, makeHeader(runId, 0, msg::INITIAL_ITERATION, 0.0)));
@@ -258,14 +391,23 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   }
   status_->set(msg::STATE_READY, "ready: " + std::to_string(bodies_) + " bodies, " +
                                      std::to_string(catalog.size()) + " channels");
-  spdlog::info("ready: {} bodies, {} channels", bodies_, catalog.size());
+  spdlog::info("ready: {} bodies, {} channels ({} thread answers)", bodies_, catalog.size(),
+               options_.answerOn == AnswerThread::Listener ? "listener" : "main");
+  ready_ = true;
+  lastWork_ = Clock::now();
 
-  // 3. The time loop.
-  auto idleDeadline = Clock::now() + options_.idleTimeout;
+  // 3. The time loop: supervise, and handle what the direct path left in the queues. The main
+  // thread holds work_ except while it waits.
   for (;;) {
     if (stop.load()) {
       model_->finish(true);
+      lock.unlock();
       return fail(NodeExit::Interrupted, "interrupted");
+    }
+    if (failure_) {
+      const Failure f = *failure_;
+      lock.unlock();
+      return fail(f.code, f.message);
     }
     peers_->poll();
     if (coupler_.empty()) {
@@ -273,41 +415,23 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
     }
     if (couplerLost()) {
       model_->finish(true);
+      lock.unlock();
       return fail(NodeExit::CouplerLost, "lost the coupler '" + coupler_ + "': no heartbeat for " +
                                              std::to_string(options_.peerTimeout.count()) + " ms");
     }
-    if (Clock::now() > idleDeadline) {
+    if (Clock::now() - lastWork_ > options_.idleTimeout) {
       model_->finish(true);
+      lock.unlock();
       return fail(NodeExit::Timeout, "no command from the coupler within " +
                                          std::to_string(options_.idleTimeout.count() / 1000) +
                                          " s");
     }
     if (auto c = control_->takeNext()) {
-      idleDeadline = Clock::now() + options_.idleTimeout;
       switch (c->action()) {
         case msg::BEGIN_STEP:
-          step_ = core::StepInfo{c->header().step(), 0, c->header().time_s(), c->dt_s()};
-          model_->saveCheckpoint();
-          inStep_ = true;
-          advanced_ = false;
-          answered_.clear();
-          if (status_->state() != msg::STATE_RUNNING) status_->set(msg::STATE_RUNNING, "running");
+        case msg::ACCEPT_STEP:
+          handleControl(*c);
           break;
-        case msg::ACCEPT_STEP: {
-          if (!inStep_ || c->header().step() != step_.step || !advanced_) {
-            return fail(NodeExit::SampleRejected, "ACCEPT_STEP for step " +
-                                                      std::to_string(c->header().step()) +
-                                                      " without an answered sub-iteration of it");
-          }
-          model_->acceptStep(step_);
-          inStep_ = false;
-          msg::ChannelSample cs;
-          cs.header(makeHeader(runId, step_.step, c->header().iteration(), step_.endTime()));
-          cs.node(options_.nodeName);
-          cs.values(model_->channelValues());
-          channels_->write(cs);
-          break;
-        }
         case msg::FINISH:
           model_->finish(false);
           status_->set(msg::STATE_FINISHED, "finished");
@@ -319,40 +443,37 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
           spdlog::warn("aborted by the coupler: {}", c->reason().to_string());
           return static_cast<int>(NodeExit::Aborted);
         case msg::ITERATE:
+          lastWork_ = Clock::now();
           break;
       }
       continue;
     }
-    const auto processable = [&](const typename Traits::InMsg& m) {
-      return m.header().iteration() == msg::INITIAL_ITERATION ||
-             (inStep_ && m.header().step() == step_.step);
-    };
-    auto in = input_->takeFirst(processable);
-    if (in) {
-      idleDeadline = Clock::now() + options_.idleTimeout;
-      try {
-        if (in->header().iteration() == msg::INITIAL_ITERATION) {
-          model_->setInitialInputs(fromMessage(*in, bodies_, Traits::kInTopic));
-        } else {
-          handleInput(*in);
-        }
-      } catch (const SampleError& e) {
-        return fail(NodeExit::SampleRejected, std::string("rejected a sample: ") + e.what());
-      } catch (const std::exception& e) {
-        return fail(NodeExit::SampleRejected, std::string("model failure: ") + e.what());
-      }
+    if (auto in = input_->takeFirst([&](const InMsg& m) { return processable(m); })) {
+      handleInput(*in);
       continue;
     }
     // Samples of steps already accepted are stale (a coupler never sends them): drop them.
-    const auto stale = input_->discard([&](const typename Traits::InMsg& m) {
+    const auto stale = input_->discard([&](const InMsg& m) {
       return m.header().iteration() != msg::INITIAL_ITERATION &&
              (m.header().step() < step_.step || (!inStep_ && m.header().step() == step_.step &&
                                                  answered_.count(m.header().iteration())));
     });
     if (stale > 0) spdlog::warn("dropped {} stale input samples", stale);
+    // The wait must not take work_ (the listener thread takes work_, then a reader's mutex):
+    // the predicate judges queued inputs against a copy of the step state, and any handler run
+    // meanwhile on the listener thread bumps version_, which ends the wait.
+    const std::uint64_t seen = version_.load();
+    const bool inStep = inStep_;
+    const std::uint32_t step = step_.step;
+    lock.unlock();
     inbox_->waitUntil(Clock::now() + std::chrono::milliseconds(100), [&] {
-      return control_->queued() > 0 || input_->any(processable) || stop.load();
+      return control_->queued() > 0 || stop.load() || version_.load() != seen ||
+             input_->any([&](const InMsg& m) {
+               return m.header().iteration() == msg::INITIAL_ITERATION ||
+                      (inStep && m.header().step() == step);
+             });
     });
+    lock.lock();
   }
 }
 

@@ -22,6 +22,7 @@ int runVerificationNode(int argc, char** argv, const std::string& description,
   app::NodeOptions node;
   std::string check;
   app::addNodeOptions(cli, node, defaultName, false);
+  app::addSolverNodeOptions(cli, node);
   cli.add_option("--check", check, "validate the case's verification section and exit");
   CLI11_PARSE(cli, argc, argv);
   const auto factory = [](const std::string& text, const std::string& name) {

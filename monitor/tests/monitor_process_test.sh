@@ -49,7 +49,17 @@ for _ in $(seq 1 40); do
   sleep 0.5
 done
 [ $running -eq 1 ] || { cat "$tmp/nodes.txt" "$tmp/run.log"; fail "the coupler never showed RUNNING"; exit 1; }
-m nodes >"$tmp/nodes.txt" 2>&1 || fail "nodes exited non-zero"
+# A monitor that has just joined lists the nodes it has discovered within its window; on a
+# loaded machine (CTest runs other process tests beside this one) discovering all three can take
+# longer than one window, so ask again (bounded) until every node is listed.
+for _ in $(seq 1 10); do
+  m nodes >"$tmp/nodes.txt" 2>&1 || fail "nodes exited non-zero"
+  all=1
+  for n in coupler fluid dynamics; do
+    grep -Eq "^$n +$n +RUNNING " "$tmp/nodes.txt" || all=0
+  done
+  [ $all -eq 1 ] && break
+done
 for n in coupler fluid dynamics; do
   grep -Eq "^$n +$n +RUNNING +[^ ]+ +[0-9]+ +[0-9]+ " "$tmp/nodes.txt" || fail "nodes: no RUNNING $n row"
 done

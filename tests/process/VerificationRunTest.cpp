@@ -277,6 +277,48 @@ TEST_F(VerificationRun, UdpAndDiscoveryServerRunsGiveTheSameResultsAsSharedMemor
   EXPECT_EQ(runJson("ds")["transport"], "ds");
 }
 
+// The solver nodes answer a sub-iteration on the DDS listener thread by default and on their
+// main thread with --answer-on main (docs/decisions.md §9). Both paths run the same handlers in
+// the same protocol order, so the results must be byte-identical, also with the two nodes on
+// different settings.
+TEST_F(VerificationRun, AnsweringOnTheMainThreadGivesTheSameResultsAsOnTheListener) {
+  const std::string extra = "--set run.t_end_s=0.2";
+  const std::string bin = std::string(RAILCOSIM_BIN_DIR) + "/";
+  ASSERT_EQ(run(caseFile("added_mass_implicit.yaml"), "listener", extra).exitCode, 0);
+  const auto main =
+      run(caseFile("added_mass_implicit.yaml"), "main",
+          extra + " --fluid \"" + bin + "verification_fluid_node --answer-on main\"" +
+              " --dynamics \"" + bin + "verification_structure_node --answer-on main\"");
+  ASSERT_EQ(main.exitCode, 0) << main.output;
+  const auto mixed =
+      run(caseFile("added_mass_implicit.yaml"), "mixed",
+          extra + " --dynamics \"" + bin + "verification_structure_node --answer-on main\"");
+  ASSERT_EQ(mixed.exitCode, 0) << mixed.output;
+  EXPECT_NE(readFile(dir_ / "main" / "logs" / "fluid.log").find("(main thread answers)"),
+            std::string::npos);
+  EXPECT_NE(readFile(dir_ / "listener" / "logs" / "fluid.log").find("(listener thread answers)"),
+            std::string::npos);
+  const std::string reference = readFile(dir_ / "listener" / "timeseries.csv");
+  EXPECT_GT(reference.size(), 1000u);
+  EXPECT_EQ(readFile(dir_ / "main" / "timeseries.csv"), reference);
+  EXPECT_EQ(readFile(dir_ / "mixed" / "timeseries.csv"), reference);
+  // Same sub-iterations per step on every path.
+  const CsvTable a = CsvTable::read((dir_ / "listener" / "iterations.csv").string());
+  const CsvTable b = CsvTable::read((dir_ / "main" / "iterations.csv").string());
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const auto ia = a.column("iterations"), ib = b.column("iterations");
+  for (std::size_t r = 0; r < a.rows.size(); ++r) EXPECT_EQ(a.rows[r][ia], b.rows[r][ib]) << r;
+}
+
+TEST(SolverNodeOptions, AnUnknownAnswerThreadIsRejectedNamingTheOption) {
+  const auto r = runCommand(
+      std::string(RAILCOSIM_BIN_DIR) + "/verification_fluid_node --run-id x --answer-on sideways",
+      30);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("--answer-on 'sideways': allowed listener, main"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(VerificationRun, MalformedCasesGiveAOneLineErrorNamingTheKey) {
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(sourceDir() + "/cases/verification/malformed")) {
