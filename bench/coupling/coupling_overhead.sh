@@ -9,13 +9,13 @@
 # main thread (one thread hand-off more), and the coupler with the solver nodes answering from
 # their main thread (--answer-on main) instead of the DDS listener thread (the default).
 #
-#   coupling_overhead.sh [--steps N] [--repeat R]
+#   coupling_overhead.sh [--steps N (2000)] [--repeat R (3)]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 bin="${RAILCOSIM_BIN:-$repo/build/bin}"
 steps=2000
-repeat=1
+repeat=3
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
