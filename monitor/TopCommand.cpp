@@ -36,6 +36,9 @@ int TopCommand::run(const CommandLimits& limits) {
   auto nextDraw = Clock::now() + refresh;
   std::optional<Clock::time_point> firstData;
   long drawn = 0;
+  // --once: the roles the snapshot should list, from the data seen (a dynamics node writes
+  // kinematics/solved; the coupler writes kinematics/applied only to a fluid node).
+  bool expectDynamics = false, expectFluid = false;
   while (!limits.done(drawn)) {
     session_.waitUntil(
         std::min({nextDraw, limits.end(), Clock::now() + std::chrono::milliseconds(100)}),
@@ -62,14 +65,25 @@ int TopCommand::run(const CommandLimits& limits) {
       if (view.accept(s.sample.header().run_id().to_string(), false)) view.onLoads(s.sample);
     }
     for (const auto& s : solved.takeAll()) {
-      if (view.accept(s.sample.header().run_id().to_string(), false)) view.onSolved(s.sample);
+      if (view.accept(s.sample.header().run_id().to_string(), false)) {
+        view.onSolved(s.sample);
+        expectDynamics = true;
+      }
     }
     for (const auto& s : applied.takeAll()) {
-      if (view.accept(s.sample.header().run_id().to_string(), false)) view.onApplied(s.sample);
+      if (view.accept(s.sample.header().run_id().to_string(), false)) {
+        view.onApplied(s.sample);
+        expectFluid = true;
+      }
     }
     std::vector<NodeRow> rows;
+    bool haveDynamics = false, haveFluid = false;
     for (const auto& n : nodes.rows()) {
       if (n.runId == view.run() || n.role == msg::ROLE_MONITOR) rows.push_back(n);
+      if (n.runId == view.run()) {
+        haveDynamics = haveDynamics || n.role == msg::ROLE_DYNAMICS;
+        haveFluid = haveFluid || n.role == msg::ROLE_FLUID;
+      }
     }
     view.setNodes(std::move(rows));
 
@@ -79,7 +93,12 @@ int TopCommand::run(const CommandLimits& limits) {
     const auto now = Clock::now();
     if (view.hasData() && !firstData) firstData = now;
     if (options_.once) {
-      if (firstData && (now >= *firstData + refresh || view.runEnded())) {
+      // A monitor that has just joined may hear the coupler before it has discovered the
+      // solver nodes: wait (at most 5 s after the first report) until their rows are there.
+      const bool nodesComplete = (!expectDynamics || haveDynamics) && (!expectFluid || haveFluid);
+      const bool due = firstData && now >= *firstData + refresh &&
+                       (nodesComplete || now >= *firstData + std::chrono::seconds(5));
+      if (firstData && (due || view.runEnded())) {
         out_ << view.render(std::chrono::system_clock::now()) << std::flush;
         return 0;
       }

@@ -98,6 +98,11 @@ class SolverNode {
 
   SolverNode(SolverNodeOptions options, Factory factory)
       : options_(std::move(options)), factory_(std::move(factory)) {}
+  /// Closes the direct path, then releases the readers first: no listener can reach the model,
+  /// the writers or work_ once their destruction begins.
+  ~SolverNode();
+  SolverNode(const SolverNode&) = delete;
+  SolverNode& operator=(const SolverNode&) = delete;
 
   /// Runs the node to the end of the run; returns the process exit code.
   int run(const std::atomic<bool>& stop);
@@ -112,6 +117,8 @@ class SolverNode {
 
   int fail(NodeExit code, const std::string& message);
   bool couplerLost() const;
+  /// Ends the run for the model (once): closes the direct path and calls finish(). Holds work_.
+  void closeLocked(bool aborted);
   // The handlers below require work_ to be held.
   bool processable(const InMsg& m) const;
   void handleControl(const msg::StepControl& c);
@@ -140,7 +147,9 @@ class SolverNode {
 
   // Guarded by work_ once the node is ready (before that only the main thread runs).
   mutable std::mutex work_;
-  bool ready_ = false;  ///< READY published: the direct path may run
+  bool ready_ = false;     ///< READY published: the direct path may run
+  bool closed_ = false;    ///< the run has ended for this node: the direct path stays shut
+  bool finished_ = false;  ///< model_->finish() has been called
   std::optional<Failure> failure_;
   std::string coupler_;
   std::size_t bodies_ = 0;
@@ -169,8 +178,13 @@ int SolverNode<Model>::fail(NodeExit code, const std::string& message) {
     if (!failure_) failure_ = Failure{code, message};  // the direct path stops here
   }
   if (status_) status_->set(msg::STATE_ERROR, message);
-  if (!control_ || code == NodeExit::CouplerLost || code == NodeExit::Interrupted) {
+  const auto finish = [&] {
+    std::lock_guard<std::mutex> lock(work_);
+    closeLocked(true);
     return static_cast<int>(code);
+  };
+  if (!control_ || code == NodeExit::CouplerLost || code == NodeExit::Interrupted) {
+    return finish();
   }
   // Give the coupler time to read the ERROR status and answer with ABORT (bounded wait).
   const auto deadline = Clock::now() + std::chrono::seconds(15);
@@ -178,16 +192,33 @@ int SolverNode<Model>::fail(NodeExit code, const std::string& message) {
     inbox_->waitUntil(Clock::now() + std::chrono::milliseconds(100),
                       [&] { return control_->queued() > 0; });
     while (auto c = control_->takeNext()) {
-      if (c->action() == msg::ABORT || c->action() == msg::FINISH) {
-        std::lock_guard<std::mutex> lock(work_);
-        if (model_) model_->finish(true);
-        return static_cast<int>(code);
-      }
+      if (c->action() == msg::ABORT || c->action() == msg::FINISH) return finish();
     }
     peers_->poll();
     if (couplerLost()) break;
   }
-  return static_cast<int>(code);
+  return finish();
+}
+
+template <class Model>
+void SolverNode<Model>::closeLocked(bool aborted) {
+  closed_ = true;
+  if (model_ && !finished_) {
+    finished_ = true;
+    model_->finish(aborted);
+  }
+}
+
+template <class Model>
+SolverNode<Model>::~SolverNode() {
+  {
+    std::lock_guard<std::mutex> lock(work_);  // waits for a handler in flight
+    closed_ = true;
+  }
+  input_.reset();
+  control_.reset();
+  caseReader_.reset();
+  peers_.reset();
 }
 
 template <class Model>
@@ -278,7 +309,8 @@ template <class Model>
 bool SolverNode<Model>::directAllowed() const {
   // Anything already queued is older than this sample: the main thread handles it first and
   // this one after it, so the protocol order never depends on which thread ran.
-  return options_.answerOn == AnswerThread::Listener && ready_ && !failure_ &&
+  // ready_ is set (under work_) only after control_ and input_ exist, so they are safe to use.
+  return options_.answerOn == AnswerThread::Listener && ready_ && !closed_ && !failure_ &&
          control_->queued() == 0 && input_->queued() == 0;
 }
 
@@ -311,14 +343,14 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   peers_ = std::make_unique<PeerDirectory>(*participant_, *inbox_);
   caseReader_ = std::make_unique<Reader<msg::CaseDescription>>(*participant_, topic::kCase,
                                                                TopicKind::Case, *inbox_);
-  // The direct handlers read control_ and input_: both exist before either can deliver, and
-  // ready_ stays false until the model is built.
+  // The direct handlers decline everything until ready_ (set under work_ once the model, the
+  // readers and the writers exist) and after closed_.
   control_ = std::make_unique<Reader<msg::StepControl>>(
       *participant_, topic::kControl, TopicKind::Control, *inbox_,
-      [this](const msg::StepControl& c) { return control_ && input_ && directControl(c); });
-  input_ = std::make_unique<Reader<InMsg>>(
-      *participant_, Traits::kInTopic, TopicKind::Data, *inbox_,
-      [this](const InMsg& m) { return control_ && input_ && directInput(m); });
+      [this](const msg::StepControl& c) { return directControl(c); });
+  input_ =
+      std::make_unique<Reader<InMsg>>(*participant_, Traits::kInTopic, TopicKind::Data, *inbox_,
+                                      [this](const InMsg& m) { return directInput(m); });
   output_ = std::make_unique<Writer<typename Traits::OutMsg>>(*participant_, Traits::kOutTopic,
                                                               TopicKind::Data);
   catalog_ = std::make_unique<Writer<msg::ChannelCatalog>>(*participant_, topic::kChannelCatalog,
@@ -400,7 +432,7 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   // thread holds work_ except while it waits.
   for (;;) {
     if (stop.load()) {
-      model_->finish(true);
+      failure_ = Failure{NodeExit::Interrupted, "interrupted"};  // shuts the direct path
       lock.unlock();
       return fail(NodeExit::Interrupted, "interrupted");
     }
@@ -414,17 +446,25 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
       for (const auto& p : peers_->byRole(msg::ROLE_COUPLER)) coupler_ = p.node;
     }
     if (couplerLost()) {
-      model_->finish(true);
+      const std::string message = "lost the coupler '" + coupler_ + "': no heartbeat for " +
+                                  std::to_string(options_.peerTimeout.count()) + " ms";
+      failure_ = Failure{NodeExit::CouplerLost, message};
       lock.unlock();
-      return fail(NodeExit::CouplerLost, "lost the coupler '" + coupler_ + "': no heartbeat for " +
-                                             std::to_string(options_.peerTimeout.count()) + " ms");
+      return fail(NodeExit::CouplerLost, message);
     }
     if (Clock::now() - lastWork_ > options_.idleTimeout) {
-      model_->finish(true);
+      const std::string message = "no command from the coupler within " +
+                                  std::to_string(options_.idleTimeout.count() / 1000) + " s";
+      failure_ = Failure{NodeExit::Timeout, message};
       lock.unlock();
-      return fail(NodeExit::Timeout, "no command from the coupler within " +
-                                         std::to_string(options_.idleTimeout.count() / 1000) +
-                                         " s");
+      return fail(NodeExit::Timeout, message);
+    }
+    // The initial input comes before BEGIN_STEP 0 (docs/protocol.md §3); take it first, as the
+    // direct path does, when both wait in the queues.
+    if (auto in = input_->takeFirst(
+            [](const InMsg& m) { return m.header().iteration() == msg::INITIAL_ITERATION; })) {
+      handleInput(*in);
+      continue;
     }
     if (auto c = control_->takeNext()) {
       switch (c->action()) {
@@ -433,12 +473,12 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
           handleControl(*c);
           break;
         case msg::FINISH:
-          model_->finish(false);
+          closeLocked(false);
           status_->set(msg::STATE_FINISHED, "finished");
           spdlog::info("finished");
           return static_cast<int>(NodeExit::Finished);
         case msg::ABORT:
-          model_->finish(true);
+          closeLocked(true);
           status_->set(msg::STATE_ABORTED, "aborted by the coupler: " + c->reason().to_string());
           spdlog::warn("aborted by the coupler: {}", c->reason().to_string());
           return static_cast<int>(NodeExit::Aborted);
