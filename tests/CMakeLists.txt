@@ -13,9 +13,10 @@ target_compile_definitions(railcosim_unit_tests PRIVATE RAILCOSIM_SOURCE_DIR="${
 railcosim_warnings(railcosim_unit_tests)
 gtest_discover_tests(railcosim_unit_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(railcosim_process_tests process/VerificationRunTest.cpp)
+add_executable(railcosim_process_tests process/VerificationRunTest.cpp
+                                       process/ReaderDirectHandlerTest.cpp)
 target_include_directories(railcosim_process_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(railcosim_process_tests PRIVATE railcosim_verification
+target_link_libraries(railcosim_process_tests PRIVATE railcosim_verification railcosim_dds
                                                       nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(railcosim_process_tests PRIVATE
   RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAILCOSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -6,8 +6,8 @@ namespace railcosim::dds {
 
 /// How the participant reaches its peers (selects an XML profile of common/profiles).
 enum class Transport {
-  SharedMemory,     ///< one host: shared memory + data sharing (default)
-  Udp,              ///< UDPv4 only, data sharing off: nodes on different hosts
+  SharedMemory,     ///< one host: shared memory (default)
+  Udp,              ///< UDPv4 only: nodes on different hosts
   DiscoveryServer,  ///< UDPv4, discovery through a Fast DDS Discovery Server
 };
 
