@@ -21,6 +21,7 @@ target_link_libraries(railcosim_config PUBLIC yaml-cpp)
 railcosim_warnings(railcosim_config)
 
 add_library(railcosim_dds STATIC
+  dds/AnswerThread.cpp
   dds/Participant.cpp
   dds/StatusPublisher.cpp
   dds/PeerDirectory.cpp

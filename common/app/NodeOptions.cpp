@@ -3,6 +3,7 @@
 #include <cctype>
 #include <csignal>
 #include <cstdlib>
+#include <stdexcept>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -77,9 +78,6 @@ dds::DdsSettings toDdsSettings(const NodeOptions& o) {
                                 "': only letters, digits, '-', '_' and '.' are allowed");
     }
   }
-  if (o.answerOn != "listener" && o.answerOn != "main") {
-    throw config::ConfigError("--answer-on '" + o.answerOn + "': allowed listener, main");
-  }
   if (!(o.startupTimeout_s > 0) || !(o.idleTimeout_s > 0) || !(o.peerTimeout_s > 0)) {
     throw config::ConfigError("timeouts must be positive numbers of seconds");
   }
@@ -89,6 +87,14 @@ dds::DdsSettings toDdsSettings(const NodeOptions& o) {
   s.profilesFile = o.profiles;
   s.runId = o.runId;
   return s;
+}
+
+dds::AnswerThread answerThreadOf(const NodeOptions& o) {
+  try {
+    return dds::parseAnswerThread(o.answerOn);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(std::string("--answer-on ") + e.what());
+  }
 }
 
 void setupLogging(const std::string& nodeName, const std::string& level) {

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dds/AnswerThread.hpp"
 #include "dds/DdsSettings.hpp"
 
 namespace railcosim::app {
@@ -34,6 +35,9 @@ void addSolverNodeOptions(CLI::App& app, NodeOptions& options);
 
 /// Validates the parsed options (throws config::ConfigError) and builds the DDS settings.
 dds::DdsSettings toDdsSettings(const NodeOptions& options);
+
+/// The validated --answer-on of a solver node (throws config::ConfigError naming the option).
+dds::AnswerThread answerThreadOf(const NodeOptions& options);
 
 /// Sets up spdlog with the node name in every line; throws on an unknown level.
 void setupLogging(const std::string& nodeName, const std::string& level);

@@ -22,7 +22,7 @@ int runSolverNode(const NodeOptions& node, typename dds::SolverNode<Model>::Fact
     o.startupTimeout = std::chrono::milliseconds(static_cast<long>(node.startupTimeout_s * 1e3));
     o.idleTimeout = std::chrono::milliseconds(static_cast<long>(node.idleTimeout_s * 1e3));
     o.peerTimeout = std::chrono::milliseconds(static_cast<long>(node.peerTimeout_s * 1e3));
-    o.answerOn = node.answerOn == "main" ? dds::AnswerThread::Main : dds::AnswerThread::Listener;
+    o.answerOn = answerThreadOf(node);
     dds::SolverNode<Model> solver(std::move(o), std::move(factory));
     return solver.run(installStopSignals());
   } catch (const config::ConfigError& e) {

@@ -14,6 +14,7 @@
 
 #include "Railcosim.h"
 #include "core/CoupledModel.hpp"
+#include "dds/AnswerThread.hpp"
 #include "dds/DdsSettings.hpp"
 #include "dds/Inbox.hpp"
 #include "dds/MessageConversion.hpp"
@@ -47,12 +48,6 @@ struct RoleTraits<core::DynamicsModel> {
   static constexpr const char* kInTopic = topic::kLoadsApplied;
   static constexpr const char* kOutTopic = topic::kKinematicsSolved;
   static constexpr msg::NodeRole kRole = msg::ROLE_DYNAMICS;
-};
-
-/// Which thread answers a sub-iteration (docs/decisions.md §9).
-enum class AnswerThread {
-  Listener,  ///< the DDS thread that delivers the sample (no hand-off; the default)
-  Main,      ///< the node's main thread (one hand-off; DDS keeps receiving during advance())
 };
 
 /// Options of a solver node's protocol adapter.
@@ -424,7 +419,7 @@ int SolverNode<Model>::run(const std::atomic<bool>& stop) {
   status_->set(msg::STATE_READY, "ready: " + std::to_string(bodies_) + " bodies, " +
                                      std::to_string(catalog.size()) + " channels");
   spdlog::info("ready: {} bodies, {} channels ({} thread answers)", bodies_, catalog.size(),
-               options_.answerOn == AnswerThread::Listener ? "listener" : "main");
+               toString(options_.answerOn));
   ready_ = true;
   lastWork_ = Clock::now();
 
