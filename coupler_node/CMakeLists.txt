@@ -46,3 +46,7 @@ add_executable(coupler_node main.cpp)
 target_link_libraries(coupler_node PRIVATE railcosim_coupler_dds railcosim_coupler_config
                                            railcosim_case_check railcosim_app)
 railcosim_warnings(coupler_node)
+
+if(RAILCOSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

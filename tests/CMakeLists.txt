@@ -9,7 +9,6 @@ add_executable(railcosim_unit_tests
   unit/PredictorTest.cpp
   unit/CouplingSchemeTest.cpp
   unit/CheckedAppendFileTest.cpp
-  unit/ResultsWriterTest.cpp
   unit/RestartStateTest.cpp
   unit/CheckpointStoreTest.cpp)
 target_include_directories(railcosim_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
