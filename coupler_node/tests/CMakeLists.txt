@@ -1,5 +1,9 @@
 # Unit tests of the coupler's core and config (no DDS).
 add_executable(railcosim_coupler_tests
+  ConvergenceMeasureTest.cpp
+  DivergenceMonitorTest.cpp
+  BlockScalingTest.cpp
+  CouplerConfigReaderTest.cpp
   ResultsWriterTest.cpp)
 # tests/ holds the support headers (file-size limit, fresh folders).
 target_include_directories(railcosim_coupler_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
