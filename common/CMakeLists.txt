@@ -51,3 +51,7 @@ add_library(railcosim_app STATIC
 target_include_directories(railcosim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(railcosim_app PUBLIC railcosim_dds railcosim_config CLI11::CLI11 spdlog::spdlog)
 railcosim_warnings(railcosim_app)
+
+if(RAILCOSIM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
