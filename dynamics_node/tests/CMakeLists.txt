@@ -71,7 +71,9 @@ if(RAILCOSIM_BUILD_TESTS AND TARGET railcosim_dynamics_app)
     ModalAnalysisTest.cpp
     SlabTrackModelTest.cpp
     CriticalSpeedRunnerTest.cpp
-    DynamicsCaseReaderTest.cpp)
+    DynamicsCaseReaderTest.cpp
+    MultibodySystemTest.cpp
+    ArkodeIntegratorTest.cpp)
   target_link_libraries(railcosim_dynamics_tests PRIVATE railcosim_dynamics_app GTest::gtest_main)
   target_compile_definitions(railcosim_dynamics_tests PRIVATE
                              RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
