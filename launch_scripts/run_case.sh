@@ -33,6 +33,9 @@ die() {
   echo "run_case.sh: error: $*" >&2
   exit 2
 }
+# The options run_case.sh shares with run_distributed.sh, and resolve().
+# shellcheck source=lib/options.sh
+source "$here/lib/options.sh"
 
 case_file=""
 output=""
@@ -49,53 +52,23 @@ restart=""
 from_step=""
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) usage; exit 0 ;;
-    --output) [ $# -ge 2 ] || die "--output needs a folder"; output="$2"; shift 2 ;;
-    --domain) [ $# -ge 2 ] || die "--domain needs a number 0..232"; domain="$2"; shift 2 ;;
     --transport) [ $# -ge 2 ] || die "--transport needs shm, udp or ds"; transport="$2"; shift 2 ;;
-    --fluid) [ $# -ge 2 ] || die "--fluid needs a command"; fluid_cmd="$2"; shift 2 ;;
-    --dynamics) [ $# -ge 2 ] || die "--dynamics needs a command"; dynamics_cmd="$2"; shift 2 ;;
-    --set) [ $# -ge 2 ] || die "--set needs KEY=VALUE"; sets+=("--set" "$2"); shift 2 ;;
     --run-id) [ $# -ge 2 ] || die "--run-id needs an id"; run_id="$2"; shift 2 ;;
-    --timeout) [ $# -ge 2 ] || die "--timeout needs seconds"; timeout_s="$2"; shift 2 ;;
-    --security) [ $# -ge 2 ] || die "--security needs a folder of make_security.sh"; security="$2"; shift 2 ;;
-    --quiet) quiet=1; shift ;;
-    --restart) [ $# -ge 2 ] || die "--restart needs a results folder"; restart="$2"; shift 2 ;;
-    --from-step) [ $# -ge 2 ] || die "--from-step needs a step number"; from_step="$2"; shift 2 ;;
-    -*) die "unknown option '$1' (see --help)" ;;
-    *) [ -z "$case_file" ] || die "only one case file, got '$case_file' and '$1'"; case_file="$1"; shift ;;
+    *) options_take_common "$@"; shift "$options_shift" ;;
   esac
 done
-restart_opts=()
-if [ -n "$restart" ]; then
-  [ -f "$restart/run.json" ] || die "--restart '$restart': no run.json there (not a results folder)"
-  [ -z "$output" ] || die "--restart continues '$restart'; leave out --output"
-  [ -z "$from_step" ] || [[ "$from_step" =~ ^[0-9]+$ ]] || die "--from-step '$from_step': a step number"
-  # The case file and the --set of the run being continued, one per line (case first).
-  saved="$(python3 "$here/restart_case_of.py" "$restart/run.json" 2>&1)" || die "--restart '$restart': $saved"
-  [ -z "$case_file" ] || die "--restart takes the case from $restart/run.json; leave out '$case_file'"
-  case_file="$(echo "$saved" | head -n 1)"
-  old_sets=()
-  while IFS= read -r line; do old_sets+=("--set" "$line"); done < <(echo "$saved" | tail -n +2)
-  sets=("${old_sets[@]}" "${sets[@]}")
-  output="$restart"
-  restart_opts=(--restart "$restart")
-  [ -z "$from_step" ] || restart_opts+=(--from-step "$from_step")
-elif [ -n "$from_step" ]; then
-  die "--from-step needs --restart RESULTS_DIR"
-fi
-[ -n "$case_file" ] || { usage >&2; die "no case file given"; }
-[ -f "$case_file" ] || die "case file '$case_file' not found"
-[[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || die "--domain '$domain': allowed 0..232"
+options_apply_restart
+options_check_case_file
+options_check_domain
 case "$transport" in shm|udp|ds) ;; *) die "--transport '$transport': allowed shm, udp, ds" ;; esac
 # DDS-Security (docs/security.md): every process gets the folder; each checks its own identity
 # (its role) there before it starts.
 sec_opts=()
 if [ -n "$security" ]; then
-  [ -d "$security" ] || die "--security '$security': not a folder (make one with launch_scripts/make_security.sh)"
+  options_check_security_dir
   sec_opts=(--security "$(cd "$security" && pwd)")
 fi
-[[ "$timeout_s" =~ ^[0-9]+$ ]] && [ "$timeout_s" -gt 0 ] || die "--timeout '$timeout_s': a positive whole number of seconds"
+options_check_timeout
 [ -x "$bin_dir/coupler_node" ] || die "coupler_node not found in $bin_dir: build first (launch_scripts/setup.sh) or set RAILCOSIM_BIN"
 
 # What the case needs (validates the coupler's sections; a bad case stops here).
@@ -113,21 +86,6 @@ roles="$(field roles)"
 [ -n "$dynamics_cmd" ] || dynamics_cmd="$(field dynamics_command)"
 [ -n "$dynamics_cmd" ] || dynamics_cmd="dynamics_node"
 
-resolve() {  # first word of a command: build bin folder first, then PATH
-  local cmd="$1" first rest
-  first="${cmd%% *}"
-  rest=""
-  [ "$first" != "$cmd" ] && rest=" ${cmd#* }"
-  if [[ "$first" != */* ]] && [ -x "$bin_dir/$first" ]; then
-    echo "$bin_dir/$first$rest"
-  elif [[ "$first" == */* ]] && [ -x "$first" ]; then
-    echo "$cmd"
-  elif command -v "$first" >/dev/null 2>&1; then
-    echo "$cmd"
-  else
-    return 1
-  fi
-}
 dynamics_full="$(resolve "$dynamics_cmd")" || die "dynamics command '$dynamics_cmd' not found (in $bin_dir or on PATH)"
 fluid_full=""
 if [[ "$roles" == *fluid* ]]; then
