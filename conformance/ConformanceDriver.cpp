@@ -162,86 +162,110 @@ void ConformanceDriver::mainSession() {
 
   s.sendInitialLoads();
   const int steps = std::min(options_.steps, caseSteps_);
-  bool allAnswered = true, wellFormed = true, redoIdentical = true, channelsOk = true;
-  std::string answerDetail, formDetail, redoDetail, channelDetail;
+  MainSessionChecks c;
+  for (int n = 0; n < steps && c.allAnswered; ++n) mainStep(s, main.dds.runId, n, c);
+  s.listen(milliseconds(300));  // late duplicates
+  recordAnswersOnce(s, steps, c);
+  if (!c.allAnswered) return;
+  recordAnswerChecks(s, c);
+  const double runGap = maxGap(s.statusHistory(), runFrom, CouplerSession::Clock::now());
+  s.finish(steps, steps * dt_);
+  recordFinish(s);
+  const bool beats = idleGap <= 1.0 && runGap <= 1.0 && s.statusHistory().size() - idleFrom >= 4;
+  report_.record("heartbeat", beats,
+                 "largest NodeStatus gap " + fmt(idleGap, 2) + " s idle, " + fmt(runGap, 2) +
+                     " s while stepping (limit 1 s, i.e. >= 1 Hz)");
+}
+
+void ConformanceDriver::mainStep(CouplerSession& s, const std::string& runId, int n,
+                                 MainSessionChecks& c) {
+  const auto step = static_cast<std::uint32_t>(n);
+  const double end = (n + 1) * dt_;
   const auto answerTimeout = ms(options_.answerTimeout_s);
-  for (int n = 0; n < steps && allAnswered; ++n) {
-    const auto step = static_cast<std::uint32_t>(n);
-    const double end = (n + 1) * dt_;
-    s.beginStep(step, dt_);
-    std::optional<msg::BodyKinematics> answer[3];
-    for (std::uint32_t k = 0; k < 3; ++k) {
-      // Iterations 0 and 1 carry identical loads (the redo); 2 carries others.
-      s.sendLoads(s.makeLoads(step, k, end, k == 2 ? 1 : 0));
-      answer[k] = s.awaitAnswer(step, k, answerTimeout);
-      if (!answer[k]) {
-        allAnswered = false;
-        answerDetail = "no answer to step " + std::to_string(n) + ", iteration " +
+  s.beginStep(step, dt_);
+  std::optional<msg::BodyKinematics> answer[3];
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    // Iterations 0 and 1 carry identical loads (the redo); 2 carries others.
+    s.sendLoads(s.makeLoads(step, k, end, k == 2 ? 1 : 0));
+    answer[k] = s.awaitAnswer(step, k, answerTimeout);
+    if (!answer[k]) {
+      c.allAnswered = false;
+      c.answerDetail = "no answer to step " + std::to_string(n) + ", iteration " +
                        std::to_string(k) + " within " + fmt(options_.answerTimeout_s, 0) + " s";
-        break;
-      }
-      const auto problem = answerProblem(*answer[k], main.dds.runId, bodies_, step, k, end);
-      if (!problem.empty() && wellFormed) {
-        wellFormed = false;
-        formDetail =
-            "step " + std::to_string(n) + ", iteration " + std::to_string(k) + ": " + problem;
-      }
-      if (k == 1 && !bitEqual(*answer[0], *answer[1]) && redoIdentical) {
-        redoIdentical = false;
-        redoDetail =
-            "step " + std::to_string(n) +
-            ": iteration 1 (same loads as 0, from the checkpoint) differs from iteration 0";
-      }
+      return;
     }
-    if (!allAnswered) break;
-    if (n == 0) {
-      // A duplicate request must not be answered again.
-      s.sendLoads(s.makeLoads(step, 1, end, 0));
-      s.listen(milliseconds(500));
+    const auto problem = answerProblem(*answer[k], runId, bodies_, step, k, end);
+    if (!problem.empty() && c.wellFormed) {
+      c.wellFormed = false;
+      c.formDetail =
+          "step " + std::to_string(n) + ", iteration " + std::to_string(k) + ": " + problem;
     }
-    s.acceptStep(step, dt_);
-    const auto ch = s.awaitChannels(step, answerTimeout);
-    if (!ch) {
-      channelsOk = false;
-      channelDetail = "no ChannelSample for accepted step " + std::to_string(n);
-    } else if (ch->values().size() != s.catalogSize() || ch->header().iteration() != 0 ||
-               std::abs(ch->header().time_s() - end) > 1e-9 * std::max(1.0, end)) {
-      channelsOk = false;
-      channelDetail = "step " + std::to_string(n) + ": " + std::to_string(ch->values().size()) +
+    if (k == 1 && !bitEqual(*answer[0], *answer[1]) && c.redoIdentical) {
+      c.redoIdentical = false;
+      c.redoDetail =
+          "step " + std::to_string(n) +
+          ": iteration 1 (same loads as 0, from the checkpoint) differs from iteration 0";
+    }
+  }
+  if (n == 0) {
+    // A duplicate request must not be answered again.
+    s.sendLoads(s.makeLoads(step, 1, end, 0));
+    s.listen(milliseconds(500));
+  }
+  s.acceptStep(step, dt_);
+  checkAcceptChannels(s, n, c);
+}
+
+void ConformanceDriver::checkAcceptChannels(CouplerSession& s, int n, MainSessionChecks& c) {
+  const auto step = static_cast<std::uint32_t>(n);
+  const double end = (n + 1) * dt_;
+  const auto ch = s.awaitChannels(step, ms(options_.answerTimeout_s));
+  if (!ch) {
+    c.channelsOk = false;
+    c.channelDetail = "no ChannelSample for accepted step " + std::to_string(n);
+  } else if (ch->values().size() != s.catalogSize() || ch->header().iteration() != 0 ||
+             std::abs(ch->header().time_s() - end) > 1e-9 * std::max(1.0, end)) {
+    c.channelsOk = false;
+    c.channelDetail = "step " + std::to_string(n) + ": " + std::to_string(ch->values().size()) +
                       " values (catalog " + std::to_string(s.catalogSize()) + "), iteration " +
                       std::to_string(ch->header().iteration()) + ", time_s " +
                       std::to_string(ch->header().time_s());
-    }
   }
-  s.listen(milliseconds(300));  // late duplicates
+}
+
+void ConformanceDriver::recordAnswersOnce(const CouplerSession& s, int steps,
+                                          const MainSessionChecks& c) {
   int duplicates = 0, expected = 0, got = 0;
   for (const auto& [key, count] : s.answerCounts()) {
     got += count;
     if (count > 1) ++duplicates;
   }
-  expected = allAnswered ? 3 * steps : got;
-  const bool once = allAnswered && duplicates == 0 && got == expected;
+  expected = c.allAnswered ? 3 * steps : got;
+  const bool once = c.allAnswered && duplicates == 0 && got == expected;
   report_.record("answers-once", once,
-                 !allAnswered ? answerDetail
-                 : once       ? std::to_string(got) + " answers to " + std::to_string(expected) +
+                 !c.allAnswered ? c.answerDetail
+                 : once         ? std::to_string(got) + " answers to " + std::to_string(expected) +
                               " requests over " + std::to_string(steps) +
                               " steps, a duplicate request ignored"
                         : std::to_string(got) + " answers to " + std::to_string(expected) +
                               " requests, " + std::to_string(duplicates) + " answered twice");
-  if (!allAnswered) return;
-  report_.record("answer-form", wellFormed,
-                 wellFormed ? "run id, step, iteration, time t_n + dt, " + std::to_string(bodies_) +
-                                  " bodies in order, finite values"
-                            : formDetail);
+}
+
+void ConformanceDriver::recordAnswerChecks(const CouplerSession& s, const MainSessionChecks& c) {
+  report_.record("answer-form", c.wellFormed,
+                 c.wellFormed ? "run id, step, iteration, time t_n + dt, " +
+                                    std::to_string(bodies_) + " bodies in order, finite values"
+                              : c.formDetail);
   report_.record(
-      "redo-bit-identical", redoIdentical,
-      redoIdentical ? "iteration 1 = iteration 0 bit for bit in every step" : redoDetail);
-  report_.record("accept-channels", channelsOk,
-                 channelsOk ? "one ChannelSample per ACCEPT_STEP with the catalog's " +
-                                  std::to_string(s.catalogSize()) + " values"
-                            : channelDetail);
-  const double runGap = maxGap(s.statusHistory(), runFrom, CouplerSession::Clock::now());
-  s.finish(steps, steps * dt_);
+      "redo-bit-identical", c.redoIdentical,
+      c.redoIdentical ? "iteration 1 = iteration 0 bit for bit in every step" : c.redoDetail);
+  report_.record("accept-channels", c.channelsOk,
+                 c.channelsOk ? "one ChannelSample per ACCEPT_STEP with the catalog's " +
+                                    std::to_string(s.catalogSize()) + " values"
+                              : c.channelDetail);
+}
+
+void ConformanceDriver::recordFinish(CouplerSession& s) {
   const auto exit = s.awaitExit(milliseconds(10000));
   const bool finishedSeen = s.awaitState(msg::STATE_FINISHED, milliseconds(200)).has_value();
   const bool exit0 = exit && !exit->signalled && exit->code == 0;
@@ -250,10 +274,6 @@ void ConformanceDriver::mainSession() {
                        : std::string(exit->signalled ? "killed by signal " : "exit ") +
                              std::to_string(exit->code) +
                              (finishedSeen ? ", FINISHED seen" : ", no FINISHED status"));
-  const bool beats = idleGap <= 1.0 && runGap <= 1.0 && s.statusHistory().size() - idleFrom >= 4;
-  report_.record("heartbeat", beats,
-                 "largest NodeStatus gap " + fmt(idleGap, 2) + " s idle, " + fmt(runGap, 2) +
-                     " s while stepping (limit 1 s, i.e. >= 1 Hz)");
 }
 
 void ConformanceDriver::abortSession() {

@@ -4,6 +4,7 @@
 
 #include "conformance/CheckReport.hpp"
 #include "conformance/CouplerSession.hpp"
+#include "conformance/MainSessionChecks.hpp"
 
 namespace railcosim::conformance {
 
@@ -41,6 +42,16 @@ class ConformanceDriver {
   /// Starts a session and brings the node to READY; records join/ready checks if `record`.
   bool bringUp(CouplerSession& s, bool record);
   void mainSession();
+  /// One step n of the main session: iterations 0, 1 (the redo) and 2, a duplicate request in
+  /// step 0, ACCEPT_STEP and its channels; stops at the first missing answer.
+  void mainStep(CouplerSession& s, const std::string& runId, int n, MainSessionChecks& c);
+  void checkAcceptChannels(CouplerSession& s, int n, MainSessionChecks& c);
+  /// answers-once, after every step (steps of them) has been sent.
+  void recordAnswersOnce(const CouplerSession& s, int steps, const MainSessionChecks& c);
+  /// answer-form, redo-bit-identical and accept-channels.
+  void recordAnswerChecks(const CouplerSession& s, const MainSessionChecks& c);
+  /// finish: exit 0 and FINISHED after FINISH.
+  void recordFinish(CouplerSession& s);
   void abortSession();
   /// CHECKPOINT after step 1, then a second node restored from it must answer step 2 as the
   /// first did, bit for bit.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,16 @@
 #include "conformance/ConformanceDriver.hpp"
 #include "dds/SecurityFiles.hpp"
 
-int main(int argc, char** argv) {
-  using namespace railcosim::conformance;
-  CLI::App cli{"railcosim-conformance: conformance test of a dynamics-role node"};
-  DriverOptions o;
+namespace {
+
+using railcosim::conformance::CheckReport;
+using railcosim::conformance::ConformanceDriver;
+using railcosim::conformance::DriverOptions;
+
+constexpr int kExitFailed = 1;
+constexpr int kExitUsage = 2;
+
+void addOptions(CLI::App& cli, DriverOptions& o) {
   cli.add_option("--node", o.nodeCommand,
                  "the node's command line; the driver appends --run-id --domain --transport --name")
       ->required();
@@ -33,45 +40,56 @@ int main(int argc, char** argv) {
   cli.add_option("--security", o.security,
                  "DDS-Security folder of make_security.sh: the driver runs as 'coupler', the node "
                  "gets --security (identity: its role)");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : 2;
+}
+
+int usageError(const std::string& m) {
+  std::cerr << "railcosim-conformance: error: " << m << "\n";
+  return kExitUsage;
+}
+
+/// Checks the parsed options (the --security folder made absolute); the exit status of a usage
+/// error, printed.
+std::optional<int> validate(DriverOptions& o) {
+  if (o.domain > 232) {
+    return usageError("--domain " + std::to_string(o.domain) + ": allowed 0..232");
   }
-  const auto bad = [](const std::string& m) {
-    std::cerr << "railcosim-conformance: error: " << m << "\n";
-    return 2;
-  };
-  if (o.domain > 232) return bad("--domain " + std::to_string(o.domain) + ": allowed 0..232");
   if (o.transport != "shm" && o.transport != "udp" && o.transport != "ds") {
-    return bad("--transport '" + o.transport + "': allowed shm, udp, ds");
+    return usageError("--transport '" + o.transport + "': allowed shm, udp, ds");
   }
-  if (o.steps < 1 || o.steps > 100) return bad("--steps: allowed 1..100");
+  if (o.steps < 1 || o.steps > 100) return usageError("--steps: allowed 1..100");
   if (!(o.startupTimeout_s > 0.0) || !(o.answerTimeout_s > 0.0)) {
-    return bad("--startup-timeout and --answer-timeout must be positive seconds");
+    return usageError("--startup-timeout and --answer-timeout must be positive seconds");
   }
   if (!std::filesystem::is_regular_file(o.caseFile)) {
-    return bad("--case '" + o.caseFile + "' is not a file");
+    return usageError("--case '" + o.caseFile + "' is not a file");
   }
   if (!o.security.empty()) {
     o.security = std::filesystem::absolute(o.security).string();
     try {  // every file the driver will use, checked first
       railcosim::dds::SecurityFiles(o.security, "coupler").check();
     } catch (const std::exception& e) {
-      return bad(e.what());
+      return usageError(e.what());
     }
   }
-  bool tempLogs = false;
-  if (o.logDir.empty()) {
-    o.logDir = (std::filesystem::temp_directory_path() /
-                ("railcosim-conformance-" + std::to_string(::getpid())))
-                   .string();
-    tempLogs = true;
-  }
+  return std::nullopt;
+}
+
+/// The last 8 lines of every node log in logDir, after a failed run whose logs are removed.
+void printLogTails(const std::string& logDir) {
   std::error_code ec;
-  std::filesystem::create_directories(o.logDir, ec);
-  if (ec) return bad("--log-dir '" + o.logDir + "' cannot be created");
-  spdlog::set_level(spdlog::level::warn);
+  for (const auto& entry : std::filesystem::directory_iterator(logDir, ec)) {
+    std::ifstream in(entry.path());
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::cout << "--- " << entry.path().filename().string() << " (last lines)\n";
+    for (std::size_t i = lines.size() > 8 ? lines.size() - 8 : 0; i < lines.size(); ++i) {
+      std::cout << lines[i] << "\n";
+    }
+  }
+}
+
+/// Runs every check and prints the verdict; the exit status.
+int runChecks(const DriverOptions& o, bool tempLogs) {
   CheckReport report(std::cout);
   bool ok = false;
   try {
@@ -82,24 +100,41 @@ int main(int argc, char** argv) {
     ok = driver.run();
   } catch (const std::exception& e) {
     std::cerr << "railcosim-conformance: error: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   std::cout << (ok ? "CONFORMANCE PASSED: " : "CONFORMANCE FAILED: ") << report.summary()
             << std::endl;
   if (tempLogs) {
     // Temporary logs never stay behind; on failure their last lines go to the report first.
-    if (!ok) {
-      for (const auto& entry : std::filesystem::directory_iterator(o.logDir, ec)) {
-        std::ifstream in(entry.path());
-        std::vector<std::string> lines;
-        for (std::string l; std::getline(in, l);) lines.push_back(l);
-        std::cout << "--- " << entry.path().filename().string() << " (last lines)\n";
-        for (std::size_t i = lines.size() > 8 ? lines.size() - 8 : 0; i < lines.size(); ++i) {
-          std::cout << lines[i] << "\n";
-        }
-      }
-    }
+    if (!ok) printLogTails(o.logDir);
+    std::error_code ec;
     std::filesystem::remove_all(o.logDir, ec);
   }
-  return ok ? 0 : 1;
+  return ok ? 0 : kExitFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"railcosim-conformance: conformance test of a dynamics-role node"};
+  DriverOptions o;
+  addOptions(cli, o);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  if (const auto status = validate(o)) return *status;
+  bool tempLogs = false;
+  if (o.logDir.empty()) {
+    o.logDir = (std::filesystem::temp_directory_path() /
+                ("railcosim-conformance-" + std::to_string(::getpid())))
+                   .string();
+    tempLogs = true;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.logDir, ec);
+  if (ec) return usageError("--log-dir '" + o.logDir + "' cannot be created");
+  spdlog::set_level(spdlog::level::warn);
+  return runChecks(o, tempLogs);
 }

@@ -15,6 +15,7 @@ add_library(railcosim_monitor STATIC
   NodeTable.cpp
   NodesCommand.cpp
   TopCommand.cpp
+  TopFeed.cpp
   TopView.cpp
   TopicTable.cpp
   TopicsCommand.cpp)

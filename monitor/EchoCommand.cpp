@@ -8,9 +8,6 @@
 
 namespace railcosim::monitor {
 
-EchoCommand::EchoCommand(MonitorSession& session, const MonitorOptions& options, std::ostream& out)
-    : session_(session), options_(options), out_(out) {}
-
 int EchoCommand::run(const CommandLimits& limits) {
   const TopicSpec& spec = TopicTable::find(options_.topic);
   std::vector<FieldPath> fields;

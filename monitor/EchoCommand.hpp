@@ -1,23 +1,15 @@
 #pragma once
 
-#include <iosfwd>
-
-#include "monitor/CommandLimits.hpp"
-#include "monitor/MonitorSession.hpp"
+#include "monitor/Command.hpp"
 
 namespace railcosim::monitor {
 
 /// `echo TOPIC [--field F]...`: decoded samples as YAML documents (`---` after each), or with
 /// --field one line per sample, `F: value` for each field.
-class EchoCommand {
+class EchoCommand : public Command {
  public:
-  EchoCommand(MonitorSession& session, const MonitorOptions& options, std::ostream& out);
-  int run(const CommandLimits& limits);
-
- private:
-  MonitorSession& session_;
-  const MonitorOptions& options_;
-  std::ostream& out_;
+  using Command::Command;
+  int run(const CommandLimits& limits) override;
 };
 
 }  // namespace railcosim::monitor

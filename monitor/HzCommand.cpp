@@ -16,9 +16,6 @@ double secondsOf(SystemTime t) {
 
 }  // namespace
 
-HzCommand::HzCommand(MonitorSession& session, const MonitorOptions& options, std::ostream& out)
-    : session_(session), options_(options), out_(out) {}
-
 int HzCommand::run(const CommandLimits& limits) {
   using Clock = MonitorSession::Clock;
   const TopicSpec& spec = TopicTable::find(options_.topic);

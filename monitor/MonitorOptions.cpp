@@ -49,7 +49,7 @@ void validate(const MonitorOptions& o) {
     throw UsageError("--count " + std::to_string(o.count) +
                      ": allowed 1..1000000000 (0 = no limit)");
   }
-  if (o.command == Command::Echo || o.command == Command::Hz) {
+  if (o.command == CommandKind::Echo || o.command == CommandKind::Hz) {
     if (o.topic.empty()) throw UsageError(toString(o.command) + ": a TOPIC is required");
     TopicTable::find(o.topic);
   }
@@ -75,17 +75,17 @@ dds::DdsSettings toDdsSettings(const MonitorOptions& o) {
   return s;
 }
 
-std::string toString(Command c) {
+std::string toString(CommandKind c) {
   switch (c) {
-    case Command::Nodes:
+    case CommandKind::Nodes:
       return "nodes";
-    case Command::Topics:
+    case CommandKind::Topics:
       return "topics";
-    case Command::Echo:
+    case CommandKind::Echo:
       return "echo";
-    case Command::Hz:
+    case CommandKind::Hz:
       return "hz";
-    case Command::Top:
+    case CommandKind::Top:
       return "top";
   }
   return "?";

@@ -7,11 +7,12 @@
 
 namespace railcosim::monitor {
 
-enum class Command { Nodes, Topics, Echo, Hz, Top };
+/// The subcommand of the command line (the Command that runs is made from it in main).
+enum class CommandKind { Nodes, Topics, Echo, Hz, Top };
 
 /// The parsed command line of railcosim-monitor (docs/monitor.md); validate() before use.
 struct MonitorOptions {
-  Command command = Command::Nodes;
+  CommandKind command = CommandKind::Nodes;
   std::string runId = "*";  ///< run id, or a pattern with * and ? ("*" = every run)
   int domain = 0;
   std::string transport = "shm";
@@ -37,6 +38,6 @@ void validate(const MonitorOptions& options);
 /// The participant settings of a validated command line.
 dds::DdsSettings toDdsSettings(const MonitorOptions& options);
 
-std::string toString(Command command);
+std::string toString(CommandKind command);
 
 }  // namespace railcosim::monitor

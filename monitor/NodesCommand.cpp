@@ -2,13 +2,10 @@
 
 #include <ostream>
 
+#include "monitor/DiscoverySettle.hpp"
 #include "monitor/NodeTable.hpp"
 
 namespace railcosim::monitor {
-
-NodesCommand::NodesCommand(MonitorSession& session, const MonitorOptions& options,
-                           std::ostream& out)
-    : session_(session), options_(options), out_(out) {}
 
 int NodesCommand::run(const CommandLimits& limits) {
   using Clock = MonitorSession::Clock;
@@ -23,19 +20,16 @@ int NodesCommand::run(const CommandLimits& limits) {
   // and on a loaded machine the last can come after the first window (docs/monitor.md).
   const auto quiet = std::chrono::milliseconds(500);
   const auto maxExtra = std::chrono::seconds(2);
-  std::size_t rowsSeen = 0;
-  auto rowsChanged = Clock::now();
+  DiscoverySettle<std::size_t> discovery(0, quiet);
   long reports = 0;
   while (!limits.done(reports)) {
-    const auto wake = reports == 0 ? std::min(windowEnd, Clock::now() + std::chrono::milliseconds(100))
-                                   : windowEnd;
+    const auto wake = reports == 0
+                          ? std::min(windowEnd, Clock::now() + std::chrono::milliseconds(100))
+                          : windowEnd;
     session_.waitUntil(std::min(wake, limits.end()), limits.stopFlag());
     table.poll();
     if (limits.stopped()) break;
-    if (table.rows().size() != rowsSeen) {
-      rowsSeen = table.rows().size();
-      rowsChanged = Clock::now();
-    }
+    discovery.observe(table.rows().size(), Clock::now());
     bool others = false;
     for (const auto& r : table.rows()) others = others || r.node != session_.nodeName();
     limits.checkTimeout(others, "no node status on domain " + std::to_string(options_.domain) +
@@ -44,8 +38,8 @@ int NodesCommand::run(const CommandLimits& limits) {
                                     "--transport?)");
     const auto now = Clock::now();
     if (now >= windowEnd || now >= limits.end()) {
-      const bool settling = reports == 0 && now < rowsChanged + quiet &&
-                            now < firstWindowEnd + maxExtra && now < limits.end();
+      const bool settling =
+          reports == 0 && !discovery.settled(now, firstWindowEnd + maxExtra) && now < limits.end();
       if (settling) continue;
       if (others) {
         if (reports > 0) out_ << "\n";

@@ -1,22 +1,14 @@
 #pragma once
 
-#include <iosfwd>
-
-#include "monitor/CommandLimits.hpp"
-#include "monitor/MonitorSession.hpp"
+#include "monitor/Command.hpp"
 
 namespace railcosim::monitor {
 
 /// `nodes`: the table of nodes heard on railcosim/status, once per --window.
-class NodesCommand {
+class NodesCommand : public Command {
  public:
-  NodesCommand(MonitorSession& session, const MonitorOptions& options, std::ostream& out);
-  int run(const CommandLimits& limits);
-
- private:
-  MonitorSession& session_;
-  const MonitorOptions& options_;
-  std::ostream& out_;
+  using Command::Command;
+  int run(const CommandLimits& limits) override;
 };
 
 }  // namespace railcosim::monitor

@@ -120,79 +120,83 @@ std::string TopView::render(SystemTime now) const {
                 run_.empty() ? ("(waiting, pattern " + pattern_ + ")").c_str() : run_.c_str(),
                 domain_, caseName_.empty() ? "-" : caseName_.c_str(),
                 c ? dds::toString(c->state).c_str() : "-", clock(now).c_str());
-  if (!last_) {
-    out += "waiting for the first coupling report ...\n";
-  } else {
-    const auto& r = *last_;
-    const double t = r.header().time_s();
-    const double tEnd = r.t_end_s();
-    const double frac = tEnd > 0 ? std::clamp(t / tEnd, 0.0, 1.0) : 0.0;
-    const int width = 40;
-    const int filled = static_cast<int>(frac * width + 0.5);
-    out += format("step %u   time %.4f / %.4f s   [%s%s] %5.1f %%\n", r.header().step(), t, tEnd,
-                  std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                  std::string(static_cast<std::size_t>(width - filled), '.').c_str(), 100.0 * frac);
-    std::string rate = "-", eta = "-";
-    if (marks_.size() >= 2) {
-      const double dw = secondsBetween(marks_.front().written, marks_.back().written);
-      const double ds = marks_.back().step - marks_.front().step;
-      const double dt = marks_.back().time_s - marks_.front().time_s;
-      if (dw > 0 && ds > 0) {
-        rate = format("%.0f steps/s, %.3f simulated s per wall s", ds / dw, dt / dw);
-        if (dt > 0) eta = duration((tEnd - t) * dw / dt);
-      }
-    }
-    const double wall = c ? c->wall_time_s + NodeTable::age_s(*c, now) : 0.0;
-    out += format("speed %s   ETA %s   wall %s\n", rate.c_str(), eta.c_str(),
-                  c ? duration(wall).c_str() : "-");
-    out += format(
-        "iterations %u (%s) in the last step   mean %.2f over %zu steps seen, %zu not "
-        "converged   recent:",
-        r.iterations(), r.converged() ? "converged" : "NOT converged",
-        reports_ ? static_cast<double>(iterations_) / reports_ : 0.0, reports_, notConverged_);
-    for (auto n : recent_) out += format(" %u", n);
-    out += "\n";
-    out += format("residuals  kinematics rel %.3e abs %.3e   loads rel %.3e abs %.3e N\n",
-                  r.residual_kinematics_rel(), r.residual_kinematics_abs(), r.residual_loads_rel(),
-                  r.residual_loads_abs());
-    out += format(
-        "omega %.4g   IQN-ILS columns %u   wall per step %.2f ms (fluid %.2f, dynamics "
-        "%.2f)\n",
-        r.omega(), r.qn_columns(), 1e3 * r.wall_step_s(), 1e3 * r.wall_fluid_s(),
-        1e3 * r.wall_dynamics_s());
-  }
-
+  out += last_ ? progressText(c, now) : "waiting for the first coupling report ...\n";
   out += "\n";
-  if (loads_) {
-    out += format("loads  railcosim/loads/applied, step %u\n", loads_->header().step());
-    out += format("%-12s %12s %12s %12s %12s %12s %12s\n", "CAR", "Fx[N]", "Fy[N]", "Fz[N]",
-                  "Mx[N*m]", "My[N*m]", "Mz[N*m]");
-    for (const auto& b : loads_->bodies()) {
-      out += format("%-12s %12.2f %12.2f %12.2f %12.2f %12.2f %12.2f\n", bodyName(b.body()).c_str(),
-                    b.force()[0], b.force()[1], b.force()[2], b.moment()[0], b.moment()[1],
-                    b.moment()[2]);
-    }
-  } else {
-    out += "loads  none yet on railcosim/loads/applied\n";
-  }
+  out += loadsText();
   out += "\n";
-  const auto& k = solved_ ? solved_ : applied_;
-  if (k) {
-    out += format("motions  railcosim/kinematics/%s, step %u\n", solved_ ? "solved" : "applied",
-                  k->header().step());
-    out += format("%-12s %10s %10s %10s %10s %10s %10s %10s %10s\n", "CAR", "y[mm]", "z[mm]",
-                  "roll[mrad]", "pitch[mrad]", "yaw[mrad]", "vz[m/s]", "ay[m/s2]", "az[m/s2]");
-    for (const auto& b : k->bodies()) {
-      out +=
-          format("%-12s %10.3f %10.3f %10.3f %11.3f %10.3f %10.4f %10.4f %10.4f\n",
-                 bodyName(b.body()).c_str(), 1e3 * b.pos()[1], 1e3 * b.pos()[2], 1e3 * b.pos()[3],
-                 1e3 * b.pos()[4], 1e3 * b.pos()[5], b.vel()[2], b.acc()[1], b.acc()[2]);
-    }
-  } else {
-    out += "motions  none yet on railcosim/kinematics/solved\n";
-  }
+  out += motionsText();
   out += "\nnodes\n";
   out += nodes_.empty() ? std::string("(none heard yet)\n") : NodeTable::render(nodes_, now, false);
+  return out;
+}
+
+std::string TopView::progressText(const NodeRow* c, SystemTime now) const {
+  std::string out;
+  const auto& r = *last_;
+  const double t = r.header().time_s();
+  const double tEnd = r.t_end_s();
+  const double frac = tEnd > 0 ? std::clamp(t / tEnd, 0.0, 1.0) : 0.0;
+  const int width = 40;
+  const int filled = static_cast<int>(frac * width + 0.5);
+  out += format("step %u   time %.4f / %.4f s   [%s%s] %5.1f %%\n", r.header().step(), t, tEnd,
+                std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                std::string(static_cast<std::size_t>(width - filled), '.').c_str(), 100.0 * frac);
+  std::string rate = "-", eta = "-";
+  if (marks_.size() >= 2) {
+    const double dw = secondsBetween(marks_.front().written, marks_.back().written);
+    const double ds = marks_.back().step - marks_.front().step;
+    const double dt = marks_.back().time_s - marks_.front().time_s;
+    if (dw > 0 && ds > 0) {
+      rate = format("%.0f steps/s, %.3f simulated s per wall s", ds / dw, dt / dw);
+      if (dt > 0) eta = duration((tEnd - t) * dw / dt);
+    }
+  }
+  const double wall = c ? c->wall_time_s + NodeTable::age_s(*c, now) : 0.0;
+  out += format("speed %s   ETA %s   wall %s\n", rate.c_str(), eta.c_str(),
+                c ? duration(wall).c_str() : "-");
+  out += format(
+      "iterations %u (%s) in the last step   mean %.2f over %zu steps seen, %zu not "
+      "converged   recent:",
+      r.iterations(), r.converged() ? "converged" : "NOT converged",
+      reports_ ? static_cast<double>(iterations_) / reports_ : 0.0, reports_, notConverged_);
+  for (auto n : recent_) out += format(" %u", n);
+  out += "\n";
+  out += format("residuals  kinematics rel %.3e abs %.3e   loads rel %.3e abs %.3e N\n",
+                r.residual_kinematics_rel(), r.residual_kinematics_abs(), r.residual_loads_rel(),
+                r.residual_loads_abs());
+  out += format(
+      "omega %.4g   IQN-ILS columns %u   wall per step %.2f ms (fluid %.2f, dynamics "
+      "%.2f)\n",
+      r.omega(), r.qn_columns(), 1e3 * r.wall_step_s(), 1e3 * r.wall_fluid_s(),
+      1e3 * r.wall_dynamics_s());
+  return out;
+}
+
+std::string TopView::loadsText() const {
+  if (!loads_) return "loads  none yet on railcosim/loads/applied\n";
+  std::string out = format("loads  railcosim/loads/applied, step %u\n", loads_->header().step());
+  out += format("%-12s %12s %12s %12s %12s %12s %12s\n", "CAR", "Fx[N]", "Fy[N]", "Fz[N]",
+                "Mx[N*m]", "My[N*m]", "Mz[N*m]");
+  for (const auto& b : loads_->bodies()) {
+    out += format("%-12s %12.2f %12.2f %12.2f %12.2f %12.2f %12.2f\n", bodyName(b.body()).c_str(),
+                  b.force()[0], b.force()[1], b.force()[2], b.moment()[0], b.moment()[1],
+                  b.moment()[2]);
+  }
+  return out;
+}
+
+std::string TopView::motionsText() const {
+  const auto& k = solved_ ? solved_ : applied_;
+  if (!k) return "motions  none yet on railcosim/kinematics/solved\n";
+  std::string out = format("motions  railcosim/kinematics/%s, step %u\n",
+                           solved_ ? "solved" : "applied", k->header().step());
+  out += format("%-12s %10s %10s %10s %10s %10s %10s %10s %10s\n", "CAR", "y[mm]", "z[mm]",
+                "roll[mrad]", "pitch[mrad]", "yaw[mrad]", "vz[m/s]", "ay[m/s2]", "az[m/s2]");
+  for (const auto& b : k->bodies()) {
+    out += format("%-12s %10.3f %10.3f %10.3f %11.3f %10.3f %10.4f %10.4f %10.4f\n",
+                  bodyName(b.body()).c_str(), 1e3 * b.pos()[1], 1e3 * b.pos()[2], 1e3 * b.pos()[3],
+                  1e3 * b.pos()[4], 1e3 * b.pos()[5], b.vel()[2], b.acc()[1], b.acc()[2]);
+  }
   return out;
 }
 

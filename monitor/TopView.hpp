@@ -41,6 +41,12 @@ class TopView {
  private:
   std::string bodyName(std::size_t i) const;
   const NodeRow* coupler() const;
+  /// The lines of the last coupling report: progress, speed, iterations, residuals, wall times.
+  std::string progressText(const NodeRow* coupler, SystemTime now) const;
+  /// The per-car loads table (or that none came yet).
+  std::string loadsText() const;
+  /// The per-car motions table, solved kinematics before applied (or that none came yet).
+  std::string motionsText() const;
 
   std::string pattern_;
   bool fixedRun_;

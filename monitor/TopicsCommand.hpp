@@ -1,23 +1,15 @@
 #pragma once
 
-#include <iosfwd>
-
-#include "monitor/CommandLimits.hpp"
-#include "monitor/MonitorSession.hpp"
+#include "monitor/Command.hpp"
 
 namespace railcosim::monitor {
 
 /// `topics`: every railcosim topic with its type, matched writers, and the samples written per
 /// --window (counted by source timestamp, so a late joiner's durable history is not a burst).
-class TopicsCommand {
+class TopicsCommand : public Command {
  public:
-  TopicsCommand(MonitorSession& session, const MonitorOptions& options, std::ostream& out);
-  int run(const CommandLimits& limits);
-
- private:
-  MonitorSession& session_;
-  const MonitorOptions& options_;
-  std::ostream& out_;
+  using Command::Command;
+  int run(const CommandLimits& limits) override;
 };
 
 }  // namespace railcosim::monitor

@@ -1,13 +1,18 @@
 // railcosim-monitor: watch a run from another terminal or host (docs/monitor.md).
 #include <unistd.h>
 
+#include <cassert>
 #include <cstdlib>
 #include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
 #include "app/NodeOptions.hpp"
 #include "dds/DdsError.hpp"
+#include "monitor/Command.hpp"
 #include "monitor/CommandLimits.hpp"
 #include "monitor/EchoCommand.hpp"
 #include "monitor/HzCommand.hpp"
@@ -21,7 +26,9 @@
 namespace {
 
 using railcosim::monitor::Command;
+using railcosim::monitor::CommandKind;
 using railcosim::monitor::MonitorOptions;
+using railcosim::monitor::MonitorSession;
 
 constexpr int kExitRuntime = 1;
 constexpr int kExitUsage = 2;
@@ -60,11 +67,45 @@ void addShared(CLI::App& app, MonitorOptions& o) {
       ->capture_default_str();
 }
 
-}  // namespace
+/// The registry of subcommands: the name on the command line is toString(kind).
+struct Subcommand {
+  CommandKind kind;
+  const char* help;
+  std::unique_ptr<Command> (*make)(MonitorSession&, const MonitorOptions&, std::ostream&);
+};
 
-int main(int argc, char** argv) {
-  using namespace railcosim::monitor;
-  MonitorOptions o;
+template <class C>
+std::unique_ptr<Command> make(MonitorSession& s, const MonitorOptions& o, std::ostream& out) {
+  return std::make_unique<C>(s, o, out);
+}
+
+std::unique_ptr<Command> makeTop(MonitorSession& s, const MonitorOptions& o, std::ostream& out) {
+  return std::make_unique<railcosim::monitor::TopCommand>(s, o, out, isatty(STDOUT_FILENO) != 0);
+}
+
+/// Every subcommand, in the order --help lists them.
+const Subcommand kSubcommands[] = {
+    {CommandKind::Nodes, "nodes of the run: role, state, host, pid, heartbeat age, step",
+     make<railcosim::monitor::NodesCommand>},
+    {CommandKind::Topics, "railcosim topics with writers and sample rates",
+     make<railcosim::monitor::TopicsCommand>},
+    {CommandKind::Echo, "print decoded samples of a topic", make<railcosim::monitor::EchoCommand>},
+    {CommandKind::Hz, "rate of a topic and statistics of its intervals",
+     make<railcosim::monitor::HzCommand>},
+    {CommandKind::Top, "live view: step, time, iterations, residuals, loads, motions, nodes",
+     makeTop},
+};
+
+const Subcommand& subcommand(CommandKind kind) {
+  for (const auto& s : kSubcommands) {
+    if (s.kind == kind) return s;
+  }
+  assert(false && "every CommandKind is in kSubcommands");
+  return kSubcommands[0];
+}
+
+/// The options from the environment; an exit status if one is bad.
+std::optional<int> readEnvironment(MonitorOptions& o) {
   o.runId = envOr("RAILCOSIM_RUN_ID", "*");
   o.transport = envOr("RAILCOSIM_TRANSPORT", "shm");
   o.discoveryServer = envOr("RAILCOSIM_DISCOVERY_SERVER", o.discoveryServer);
@@ -76,38 +117,39 @@ int main(int argc, char** argv) {
               << "' is not a number\n";
     return kExitUsage;
   }
+  return std::nullopt;
+}
 
-  CLI::App app{"railcosim-monitor: watch a railcosim run (docs/monitor.md)"};
-  app.require_subcommand(1, 1);
-  app.fallthrough();
-  addShared(app, o);
-  bool countGiven = false;
-
-  auto* nodes =
-      app.add_subcommand("nodes", "nodes of the run: role, state, host, pid, heartbeat age, step");
-  auto* topics = app.add_subcommand("topics", "railcosim topics with writers and sample rates");
-  auto* echo = app.add_subcommand("echo", "print decoded samples of a topic");
-  auto* hz = app.add_subcommand("hz", "rate of a topic and statistics of its intervals");
-  auto* top = app.add_subcommand(
-      "top", "live view: step, time, iterations, residuals, loads, motions, nodes");
-  for (auto* sub : {nodes, topics, hz}) {
-    sub->add_option("--window", o.window_s, "[s] length of one report window")
+/// The subcommands of kSubcommands with their own options; parsing one sets o.command.
+void addSubcommands(CLI::App& app, MonitorOptions& o) {
+  std::map<CommandKind, CLI::App*> sub;
+  for (const auto& s : kSubcommands) {
+    sub[s.kind] = app.add_subcommand(toString(s.kind), s.help);
+    sub[s.kind]->callback([&o, kind = s.kind] { o.command = kind; });
+  }
+  for (auto kind : {CommandKind::Nodes, CommandKind::Topics, CommandKind::Hz}) {
+    sub[kind]
+        ->add_option("--window", o.window_s, "[s] length of one report window")
         ->capture_default_str();
   }
-  for (auto* sub : {echo, hz}) {
-    sub->add_option("topic", o.topic, "topic, e.g. railcosim/coupling (or just coupling)")
+  for (auto kind : {CommandKind::Echo, CommandKind::Hz}) {
+    sub[kind]
+        ->add_option("topic", o.topic, "topic, e.g. railcosim/coupling (or just coupling)")
         ->required();
   }
-  echo->add_option("--field", o.fields,
-                   "print only this field, e.g. header.step or bodies[0].acc[2]");
-  top->add_option("--refresh", o.refresh_s, "[s] refresh period")->capture_default_str();
-  top->add_flag("--once", o.once, "print one snapshot once data has arrived, then exit");
-  nodes->callback([&] { o.command = Command::Nodes; });
-  topics->callback([&] { o.command = Command::Topics; });
-  echo->callback([&] { o.command = Command::Echo; });
-  hz->callback([&] { o.command = Command::Hz; });
-  top->callback([&] { o.command = Command::Top; });
+  sub[CommandKind::Echo]->add_option("--field", o.fields,
+                                     "print only this field, e.g. header.step or bodies[0].acc[2]");
+  sub[CommandKind::Top]
+      ->add_option("--refresh", o.refresh_s, "[s] refresh period")
+      ->capture_default_str();
+  sub[CommandKind::Top]->add_flag("--once", o.once,
+                                  "print one snapshot once data has arrived, then exit");
+}
 
+/// Parses and validates the command line into o; an exit status if the program ends here
+/// (--help, or a usage error, printed).
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv, MonitorOptions& o) {
+  bool countGiven = false;
   try {
     app.parse(argc, argv);
     countGiven = app.count("--count") > 0;
@@ -119,38 +161,25 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "railcosim-monitor: error: " << e.what() << " (see --help)\n";
     return kExitUsage;
-  } catch (const UsageError& e) {
+  } catch (const railcosim::monitor::UsageError& e) {
     std::cerr << "railcosim-monitor: error: " << e.what() << "\n";
     return kExitUsage;
   }
   // nodes and topics print one table unless told to go on.
   if (!countGiven && o.duration_s == 0 &&
-      (o.command == Command::Nodes || o.command == Command::Topics)) {
+      (o.command == CommandKind::Nodes || o.command == CommandKind::Topics)) {
     o.count = 1;
   }
+  return std::nullopt;
+}
 
-  try {
-    railcosim::app::setupLogging(o.name.empty() ? "monitor" : o.name, o.logLevel);
-  } catch (const std::exception& e) {
-    std::cerr << "railcosim-monitor: error: " << e.what() << "\n";
-    return kExitUsage;
-  }
-  const auto& stop = railcosim::app::installStopSignals();
+/// Runs the chosen subcommand; its exit status, or that of the error it ended with (printed).
+int runCommand(const MonitorOptions& o, const std::atomic<bool>& stop) {
+  using namespace railcosim::monitor;
   try {
     MonitorSession session(o);
     const CommandLimits limits(o, stop);
-    switch (o.command) {
-      case Command::Nodes:
-        return NodesCommand(session, o, std::cout).run(limits);
-      case Command::Topics:
-        return TopicsCommand(session, o, std::cout).run(limits);
-      case Command::Echo:
-        return EchoCommand(session, o, std::cout).run(limits);
-      case Command::Hz:
-        return HzCommand(session, o, std::cout).run(limits);
-      case Command::Top:
-        return TopCommand(session, o, std::cout, isatty(STDOUT_FILENO) != 0).run(limits);
-    }
+    return subcommand(o.command).make(session, o, std::cout)->run(limits);
   } catch (const UsageError& e) {
     std::cerr << "railcosim-monitor: error: " << e.what() << "\n";
     return kExitUsage;
@@ -161,5 +190,26 @@ int main(int argc, char** argv) {
     std::cerr << "railcosim-monitor: error: " << e.what() << "\n";
     return kExitRuntime;
   }
-  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MonitorOptions o;
+  if (const auto status = readEnvironment(o)) return *status;
+
+  CLI::App app{"railcosim-monitor: watch a railcosim run (docs/monitor.md)"};
+  app.require_subcommand(1, 1);
+  app.fallthrough();
+  addShared(app, o);
+  addSubcommands(app, o);
+  if (const auto status = parseCommandLine(app, argc, argv, o)) return *status;
+
+  try {
+    railcosim::app::setupLogging(o.name.empty() ? "monitor" : o.name, o.logLevel);
+  } catch (const std::exception& e) {
+    std::cerr << "railcosim-monitor: error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  return runCommand(o, railcosim::app::installStopSignals());
 }
