@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "core/StateFile.hpp"
-#include "coupler_node/core/ResultsWriter.hpp"
+#include "coupler_node/core/ChannelColumn.hpp"
+#include "coupler_node/core/ResultsPositions.hpp"
 
 namespace railcosim::coupler {
 
@@ -27,7 +28,7 @@ struct CheckpointRecord {
   std::uint32_t step = 0;  ///< the accepted step
   double time_s = 0.0;     ///< its end time
   std::uint64_t accepted = 0, iterations = 0, maxIterations = 0, notConverged = 0;
-  ResultsWriter::Positions positions;
+  ResultsPositions positions;
   std::vector<ChannelColumn> channels;
   std::vector<NodeCheckpoint> nodes;
 };

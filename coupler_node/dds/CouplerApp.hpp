@@ -1,52 +1,102 @@
 #pragma once
 
 #include <atomic>
-#include <cstdint>
-#include <filesystem>
+#include <chrono>
+#include <exception>
+#include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 
+#include "core/BodySets.hpp"
+#include "core/StateReader.hpp"
+#include "coupler_node/core/CheckpointStore.hpp"
 #include "coupler_node/core/CouplerSettings.hpp"
-#include "dds/DdsSettings.hpp"
+#include "coupler_node/core/StepReport.hpp"
+#include "coupler_node/dds/CouplerExit.hpp"
+#include "coupler_node/dds/CouplerRunOptions.hpp"
+#include "coupler_node/dds/RunStats.hpp"
+#include "coupler_node/output/ResultsWriter.hpp"
 
 namespace railcosim::coupler {
 
-/// Exit codes of coupler_node (docs/protocol.md §6). ResultsWriteFailed is sysexits' EX_IOERR.
-enum class CouplerExit : int {
-  Finished = 0,
-  Aborted = 1,
-  ConfigError = 2,
-  ResultsWriteFailed = 74,
-  Interrupted = 130
-};
-
-struct CouplerRunOptions {
-  dds::DdsSettings dds;
-  std::string nodeName = "coupler";
-  std::filesystem::path outputDir;
-  std::string caseText;     ///< effective case (after extends and --set)
-  std::string caseFile;     ///< as given on the command line
-  bool progressBar = true;  ///< live progress line on the terminal, if there is one
-  std::string casePath;     ///< absolute path of the case file (run.json, for a restart)
-  std::vector<std::string> overrides;  ///< the --set of this invocation (run.json)
-  std::string checkpointTag;           ///< the case hash (config::CaseFingerprint)
-  bool restart = false;                ///< continue outputDir from a checkpoint
-  std::optional<std::uint32_t> fromStep;  ///< restart from this step's checkpoint (else newest)
-};
+class ChannelCollector;
+class CheckpointCoordinator;
+class CouplingScheme;
+class RunManifest;
+struct CouplerEndpoints;
+struct RunNodes;
 
 /// One coupled run over DDS: publishes the case, waits for the solver nodes, runs the time
 /// loop of CouplingScheme, writes the results folder after every step and ends the run with
 /// FINISH or ABORT (reason in the log, on railcosim/control and in run.json). A results write
 /// failure is an ABORT too, with run.json state "failed" and exit code ResultsWriteFailed.
+/// Call sequence: constructor, run() once; the run's DDS entities live until the destructor.
+/// (The run's parts are held by pointer so that this header includes no DDS headers.)
 class CouplerApp {
  public:
   CouplerApp(CouplerSettings settings, CouplerRunOptions options);
+  ~CouplerApp();
+  CouplerApp(const CouplerApp&) = delete;
+  CouplerApp& operator=(const CouplerApp&) = delete;
+  /// The whole run; returns the exit code (CouplerExit).
   int run(const std::atomic<bool>& stop);
 
  private:
+  using Clock = std::chrono::steady_clock;
+  /// The solvers' initial outputs (iteration INITIAL_ITERATION).
+  struct InitialState {
+    core::KinematicsSet kinematics;
+    core::LoadSet loads;
+  };
+
+  /// Restart: finds the checkpoint to go on from and continues the run's run.json and
+  /// statistics; false (logged) if there is none to go on from.
+  bool selectCheckpoint();
+  /// Creates (a restart: reopens) the results folder; a new run writes case.yaml and run.json.
+  void openResults();
+  /// Publishes the case (on a restart with the checkpoint the nodes restore).
+  void publishCase();
+  /// Waits for the solver nodes and binds them: from then on only they are heard.
+  void bindNodes(const std::atomic<bool>& stop);
+  /// Receives the solvers' initial outputs and, unless restarting, forwards them.
+  InitialState exchangeInitialState();
+  /// Merges the nodes' channel catalogs into the results' channel columns.
+  void declareChannels();
+  /// The initial row (step -1); a restart instead cuts the results back to its checkpoint.
+  void writeInitialState(const InitialState& initial);
+  /// The accepted steps up to run.t_end_s.
+  void runTimeLoop(const std::atomic<bool>& stop, const InitialState& initial);
+  /// The step's CouplingReport on railcosim/coupling.
+  void publishReport(unsigned n, const StepReport& r);
+  /// The checkpoint of accepted step n (results synced first).
+  void takeCheckpoint(unsigned n, const StepReport& r, CouplingScheme& scheme);
+  /// FINISH to the nodes, their acknowledgement, the closed results and the final run.json.
+  void finish();
+  /// Waits (10 s at most) until every node reports FINISHED or ABORTED.
+  void awaitAcknowledgements();
+  /// The abort path: ABORT to the nodes, the final run.json; returns the exit code.
+  int abort(const std::exception& e, const std::atomic<bool>& stop);
+  /// The last run.json: the final state, or for a restart that failed before the nodes
+  /// restored, the continued run's run.json with the attempt added to it.
+  void writeFinalRunJson(const std::string& state);
+
   CouplerSettings settings_;
   CouplerRunOptions options_;
+  // The state of the run, created by run() in this order.
+  Clock::time_point wallStart_;
+  std::unique_ptr<RunManifest> manifest_;
+  std::unique_ptr<CouplerEndpoints> dds_;
+  RunStats stats_;
+  std::string abortReason_;
+  std::unique_ptr<RunNodes> nodes_;       ///< once bound
+  std::optional<ResultsWriter> results_;  ///< its failures end the run
+  /// A restart: the checkpoint restored. Until the nodes restored (restartPending_), an
+  /// ending run has changed no results: its run.json stays, with the attempt added to it.
+  CheckpointRecord restored_;
+  bool restartPending_ = false;
+  std::unique_ptr<CheckpointCoordinator> checkpoints_;
+  std::optional<core::StateReader> restoredScheme_;  ///< at the coupling scheme's records
+  std::unique_ptr<ChannelCollector> channels_;
 };
 
 }  // namespace railcosim::coupler

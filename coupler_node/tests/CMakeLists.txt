@@ -1,4 +1,4 @@
-# Unit tests of the coupler's core and config (no DDS).
+# Unit tests of the coupler's core, output and config (no DDS).
 add_executable(railcosim_coupler_tests
   ConvergenceMeasureTest.cpp
   DivergenceMonitorTest.cpp
@@ -8,7 +8,8 @@ add_executable(railcosim_coupler_tests
 # tests/ holds the support headers (file-size limit, fresh folders).
 target_include_directories(railcosim_coupler_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(railcosim_coupler_tests PRIVATE railcosim_coupler_config
-                                                      railcosim_coupler_core GTest::gtest_main)
+                                                      railcosim_coupler_core
+                                                      railcosim_coupler_output GTest::gtest_main)
 target_compile_definitions(railcosim_coupler_tests PRIVATE RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 railcosim_warnings(railcosim_coupler_tests)
 gtest_discover_tests(railcosim_coupler_tests TEST_PREFIX "coupler." DISCOVERY_TIMEOUT 60)

@@ -3,7 +3,7 @@
 // and the final run.json is still written (the space reserve). Then the files of a run
 // (docs/results.md): the headers and units, the text of the iterations and residuals rows, the
 // misuse it refuses, and the restart that continues a results folder from a checkpoint.
-#include "coupler_node/core/ResultsWriter.hpp"
+#include "coupler_node/output/ResultsWriter.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -6,27 +6,22 @@
 #include <vector>
 
 #include "core/BodySets.hpp"
+#include "coupler_node/core/ChannelColumn.hpp"
 #include "coupler_node/core/CheckedAppendFile.hpp"
+#include "coupler_node/core/ResultsPositions.hpp"
 #include "coupler_node/core/SpaceReserve.hpp"
 #include "coupler_node/core/StepReport.hpp"
 
 namespace railcosim::coupler {
-
-/// A channel column of timeseries.csv.
-struct ChannelColumn {
-  std::string name;  ///< column name (node prefix added by the caller where names clash)
-  std::string unit;
-  std::string node;
-};
 
 /// The results folder of a run: timeseries.csv (accepted kinematics and loads of every body and
 /// every channel per step; step -1 is the initial state), iterations.csv (per step), residuals.csv
 /// (per sub-iteration), columns.csv (unit of every timeseries column), case.yaml and run.json.
 /// Every row is handed to the OS (one write) when written, so an aborted run keeps all accepted
 /// steps. Every write is checked: a failure throws ResultsWriteError (file and OS error) and
-/// leaves each CSV file ending at its last complete row. A hidden space reserve (kReserveFile) is held
-/// from the constructor to writeFinalRunJson(), which frees it first, so that the final run.json
-/// fits even on a full disk. Call sequence: constructor, writeCase(), writeRunJson()...,
+/// leaves each CSV file ending at its last complete row. A hidden space reserve (kReserveFile) is
+/// held from the constructor to writeFinalRunJson(), which frees it first, so that the final
+/// run.json fits even on a full disk. Call sequence: constructor, writeCase(), writeRunJson()...,
 /// setChannels(), writeState()/writeIterations() per step, close() (a run that wrote all its
 /// rows), writeFinalRunJson().
 class ResultsWriter {
@@ -35,10 +30,8 @@ class ResultsWriter {
   static constexpr std::uint64_t kReserveBytes = 32 * 1024;
 
   ResultsWriter(const std::filesystem::path& directory, std::vector<std::string> bodies);
-  /// Where each CSV file ended at a checkpoint (bytes), and its channel columns.
-  struct Positions {
-    std::uint64_t timeseries = 0, iterations = 0, residuals = 0;
-  };
+  /// Where each CSV file ended at a checkpoint (bytes).
+  using Positions = ResultsPositions;
   /// A restart: continues the results folder of an earlier run. Checks that every CSV file holds
   /// at least the rows of the checkpoint (CheckpointError otherwise), changes nothing yet;
   /// cutToCheckpoint() then drops the rows written after it.

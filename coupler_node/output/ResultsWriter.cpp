@@ -1,4 +1,4 @@
-#include "coupler_node/core/ResultsWriter.hpp"
+#include "coupler_node/output/ResultsWriter.hpp"
 
 #include <array>
 #include <cerrno>

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <vector>
+
+#include "Railcosim.h"
+#include "coupler_node/core/CouplerSettings.hpp"
+#include "coupler_node/dds/DdsCouplingTransport.hpp"
+#include "dds/DdsSettings.hpp"
+#include "dds/Inbox.hpp"
+#include "dds/Participant.hpp"
+#include "dds/PeerDirectory.hpp"
+
+namespace railcosim::coupler {
+
+/// The start-up wait of docs/protocol.md §3: polls the nodes' status until a dynamics node and,
+/// if the mode needs one, a fluid node are READY, within run.timeouts.startup_s. Per role the
+/// READY node heard of first is chosen; the others are refused once the nodes are bound. Throws
+/// CouplingError (interrupted, another coupler in the run, timed out naming the nodes seen) or
+/// CaseRejected (a node failed to start).
+class NodeRendezvous {
+ public:
+  NodeRendezvous(const dds::Participant& participant, dds::PeerDirectory& peers, dds::Inbox& inbox,
+                 const CouplerSettings& settings, const dds::DdsSettings& dds);
+  RunNodes wait(const std::atomic<bool>& stop);
+
+ private:
+  using ReadyNodes = std::map<msg::NodeRole, std::vector<dds::PeerInfo>>;
+  /// The READY nodes of the run's roles; throws on another coupler or a node that failed.
+  ReadyNodes readyNodes() const;
+  /// The timeout error, naming every node seen and its state.
+  std::string timeoutMessage(bool fluidOk) const;
+
+  const dds::Participant& participant_;
+  dds::PeerDirectory& peers_;
+  dds::Inbox& inbox_;
+  const CouplerSettings& settings_;
+  const dds::DdsSettings& dds_;
+};
+
+}  // namespace railcosim::coupler
