@@ -36,7 +36,8 @@ add_library(railcosim_dds STATIC
   dds/PeerDirectory.cpp
   dds/TrustedSenders.cpp
   dds/SecurityFiles.cpp
-  dds/MessageConversion.cpp)
+  dds/MessageConversion.cpp
+  dds/SolverNode.cpp)
 target_include_directories(railcosim_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(railcosim_dds PUBLIC railcosim_core railcosim_idl spdlog::spdlog Threads::Threads)
 # DDS-Security files are checked with OpenSSL before the plugins see them (dds/SecurityFiles).
