@@ -280,7 +280,16 @@ void ProtocolAdapter::restoreCheckpoint(const msg::CaseDescription& c) {
 
 int ProtocolAdapter::run(const std::atomic<bool>& stop) {
   stop_ = &stop;
-  const std::string& runId = options_.participant.runId;
+  join();
+  std::string couplerParticipant;  // GUID prefix of the case's writer: the only one obeyed
+  const std::optional<msg::CaseDescription> caseMsg = waitForCase(couplerParticipant);
+  pollStatus();
+  if (const auto code = refuseCase(caseMsg)) return *code;
+  if (const auto code = configure(*caseMsg, couplerParticipant)) return *code;
+  return supervise();
+}
+
+void ProtocolAdapter::join() {
   const std::string& name = options_.participant.nodeName;
   participant_ = std::make_unique<NodeParticipant>(options_.participant);
   status_ = std::make_unique<StatusHeartbeat>(*participant_, name);
@@ -301,22 +310,26 @@ int ProtocolAdapter::run(const std::atomic<bool>& stop) {
   checkpoints_ = std::make_unique<std::remove_reference_t<decltype(*checkpoints_)>>(
       *participant_, "railcosim/checkpoint", TopicQos::Stream);
   status_->set(msg::STATE_WAITING, "waiting for the case on railcosim/case");
-  spdlog::info("joined run '{}' on domain {} ({}), waiting for the case", runId,
-               options_.participant.domain, options_.participant.transport);
+  spdlog::info("joined run '{}' on domain {} ({}), waiting for the case",
+               options_.participant.runId, options_.participant.domain,
+               options_.participant.transport);
+}
 
-  // 1. The case.
+std::optional<msg::CaseDescription> ProtocolAdapter::waitForCase(std::string& couplerParticipant) {
   std::optional<msg::CaseDescription> caseMsg;
-  std::string couplerParticipant;  // GUID prefix of the case's writer: the only one obeyed
   const auto caseDeadline = Clock::now() + options_.startupTimeout;
-  while (!caseMsg && Clock::now() < caseDeadline && !stop.load()) {
+  while (!caseMsg && Clock::now() < caseDeadline && !stop_->load()) {
     if (auto withSender = caseReader_->takeNextWithSender()) {
       caseMsg = std::move(withSender->first);
       couplerParticipant = std::move(withSender->second);
     }
     if (!caseMsg) wakeup_.waitFor(std::chrono::milliseconds(100));
   }
-  pollStatus();
-  if (stop.load()) {
+  return caseMsg;
+}
+
+std::optional<int> ProtocolAdapter::refuseCase(const std::optional<msg::CaseDescription>& caseMsg) {
+  if (stop_->load()) {
     return fail(ExitCode::Interrupted, msg::STATE_ABORTED,
                 "interrupted while waiting for the case");
   }
@@ -324,37 +337,45 @@ int ProtocolAdapter::run(const std::atomic<bool>& stop) {
     return fail(ExitCode::Timeout, msg::STATE_ERROR,
                 "no case on railcosim/case within " +
                     std::to_string(options_.startupTimeout.count() / 1000) +
-                    " s: is coupler_node running with run id '" + runId + "' on domain " +
-                    std::to_string(options_.participant.domain) + "?");
+                    " s: is coupler_node running with run id '" + options_.participant.runId +
+                    "' on domain " + std::to_string(options_.participant.domain) + "?");
   }
   if (caseMsg->schema_version() != msg::SCHEMA_VERSION) {
     return fail(ExitCode::ConfigError, msg::STATE_ERROR,
                 "the coupler speaks schema version " + std::to_string(caseMsg->schema_version()) +
                     ", this node " + std::to_string(msg::SCHEMA_VERSION));
   }
+  return std::nullopt;
+}
 
-  // 2. Configure.
+std::optional<int> ProtocolAdapter::configure(const msg::CaseDescription& c,
+                                              const std::string& couplerParticipant) {
   // From here on, control and applied loads are taken only from the coupler that wrote this
   // case: a forged ABORT or FINISH from another participant is ignored (docs/security.md §2).
   control_->trustOnly(couplerParticipant);
   loads_->trustOnly(couplerParticipant);
-  status_->set(msg::STATE_CONFIGURING, "configuring from " + caseMsg->case_name().to_string());
+  status_->set(msg::STATE_CONFIGURING, "configuring from " + c.case_name().to_string());
   try {
-    model_ = model::makeModel(config::SettingsReader::fromText(caseMsg->yaml_text()));
+    model_ = model::makeModel(config::SettingsReader::fromText(c.yaml_text()));
   } catch (const std::exception& e) {
     return fail(ExitCode::ConfigError, msg::STATE_ERROR, e.what());
   }
-  if (caseMsg->restart()) {
+  if (c.restart()) {
     try {
-      restoreCheckpoint(*caseMsg);
+      restoreCheckpoint(c);
     } catch (const std::exception& e) {
       return fail(ExitCode::ConfigError, msg::STATE_ERROR,
                   std::string("cannot restart: ") + e.what());
     }
   }
+  publishInitialState();
+  return std::nullopt;
+}
+
+void ProtocolAdapter::publishInitialState() {
   msg::ChannelCatalog cat;
-  cat.header(header(runId, 0, msg::INITIAL_ITERATION, 0.0));
-  cat.node(name);
+  cat.header(header(options_.participant.runId, 0, msg::INITIAL_ITERATION, 0.0));
+  cat.node(options_.participant.nodeName);
   const auto names = model_->channelNames();
   const auto units = model_->channelUnits();
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -369,56 +390,70 @@ int ProtocolAdapter::run(const std::atomic<bool>& stop) {
   status_->set(msg::STATE_READY, "ready: " + std::to_string(model_->bodies()) + " bodies, " +
                                      std::to_string(names.size()) + " channels");
   spdlog::info("ready: {} car bodies, {} channels", model_->bodies(), names.size());
+}
 
-  // 3. The time loop.
+int ProtocolAdapter::supervise() {
   auto idleDeadline = Clock::now() + options_.idleTimeout;
   for (;;) {
-    if (stop.load()) return fail(ExitCode::Interrupted, msg::STATE_ABORTED, "interrupted");
-    pollStatus();
-    if (couplerLost()) {
-      return fail(ExitCode::CouplerLost, msg::STATE_ERROR,
-                  "lost the coupler '" + coupler_ + "': no heartbeat for " +
-                      std::to_string(options_.peerTimeout.count()) + " ms");
-    }
-    if (Clock::now() > idleDeadline) {
-      return fail(ExitCode::Timeout, msg::STATE_ERROR,
-                  "no command from the coupler within " +
-                      std::to_string(options_.idleTimeout.count() / 1000) + " s");
-    }
+    if (const auto code = checkSupervision(idleDeadline)) return *code;
     bool worked = false;
-    while (auto c = control_->takeNext()) {
-      worked = true;
-      if (auto code = handleControl(*c)) return *code;
-    }
-    const auto processable = [&](const msg::AeroLoads& m) {
-      return m.header().iteration() == msg::INITIAL_ITERATION ||
-             (inStep_ && m.header().step() == step_);
-    };
-    if (auto l = loads_->take(processable)) {
-      worked = true;
-      try {
-        handleLoads(*l);
-      } catch (const std::invalid_argument& e) {
-        return fail(ExitCode::Rejected, msg::STATE_ERROR,
-                    std::string("rejected a sample: ") + e.what());
-      } catch (const std::exception& e) {
-        return fail(ExitCode::Rejected, msg::STATE_ERROR,
-                    std::string("model failure: ") + e.what());
-      }
-    }
-    // Samples of steps already accepted are stale: drop them.
-    while (loads_->take([&](const msg::AeroLoads& m) {
-      return m.header().iteration() != msg::INITIAL_ITERATION &&
-             (m.header().step() < step_ || (!inStep_ && m.header().step() == step_ &&
-                                            answered_.count(m.header().iteration()) != 0));
-    })) {
-      spdlog::warn("dropped a stale applied-loads sample");
-    }
+    if (const auto code = handleQueued(worked)) return *code;
+    dropStaleLoads();
     if (worked) {
       idleDeadline = Clock::now() + options_.idleTimeout;
       continue;
     }
     wakeup_.waitFor(std::chrono::milliseconds(100));
+  }
+}
+
+std::optional<int> ProtocolAdapter::checkSupervision(Clock::time_point idleDeadline) {
+  if (stop_->load()) return fail(ExitCode::Interrupted, msg::STATE_ABORTED, "interrupted");
+  pollStatus();
+  if (couplerLost()) {
+    return fail(ExitCode::CouplerLost, msg::STATE_ERROR,
+                "lost the coupler '" + coupler_ + "': no heartbeat for " +
+                    std::to_string(options_.peerTimeout.count()) + " ms");
+  }
+  if (Clock::now() > idleDeadline) {
+    return fail(ExitCode::Timeout, msg::STATE_ERROR,
+                "no command from the coupler within " +
+                    std::to_string(options_.idleTimeout.count() / 1000) + " s");
+  }
+  return std::nullopt;
+}
+
+std::optional<int> ProtocolAdapter::handleQueued(bool& worked) {
+  while (auto c = control_->takeNext()) {
+    worked = true;
+    if (auto code = handleControl(*c)) return *code;
+  }
+  const auto processable = [&](const msg::AeroLoads& m) {
+    return m.header().iteration() == msg::INITIAL_ITERATION ||
+           (inStep_ && m.header().step() == step_);
+  };
+  if (auto l = loads_->take(processable)) {
+    worked = true;
+    try {
+      handleLoads(*l);
+    } catch (const std::invalid_argument& e) {
+      return fail(ExitCode::Rejected, msg::STATE_ERROR,
+                  std::string("rejected a sample: ") + e.what());
+    } catch (const std::exception& e) {
+      return fail(ExitCode::Rejected, msg::STATE_ERROR, std::string("model failure: ") + e.what());
+    }
+  }
+  return std::nullopt;
+}
+
+void ProtocolAdapter::dropStaleLoads() {
+  // Samples of steps already accepted are stale: drop them.
+  while (loads_->take([&](const msg::AeroLoads& m) {
+    return m.header().iteration() != msg::INITIAL_ITERATION &&
+           (m.header().step() < step_ || (!inStep_ && m.header().step() == step_ &&
+                                          answered_.count(m.header().iteration()) != 0));
+  })) {
+    spdlog::warn("dropped a stale applied-loads sample");
   }
 }
 

@@ -11,6 +11,8 @@
 
 #include "Railcosim.h"
 #include "RailcosimPubSubTypes.h"
+#include "dds/AdapterOptions.hpp"
+#include "dds/ExitCode.hpp"
 #include "dds/NodeParticipant.hpp"
 #include "dds/SampleReader.hpp"
 #include "dds/SampleWriter.hpp"
@@ -19,25 +21,6 @@
 #include "model/SimpleTrainModel.hpp"
 
 namespace simple_dynamics::dds {
-
-struct AdapterOptions {
-  ParticipantOptions participant;
-  std::chrono::milliseconds startupTimeout{60000};  ///< waiting for the case
-  std::chrono::milliseconds idleTimeout{600000};    ///< waiting for the coupler's next command
-  std::chrono::milliseconds peerTimeout{2500};      ///< coupler heartbeat silence = coupler lost
-  std::filesystem::path checkpointDir = "checkpoints";  ///< state files: <dir>/<node name>/
-};
-
-/// Exit codes of a solver node (docs/protocol.md §6).
-enum class ExitCode : int {
-  Finished = 0,
-  ConfigError = 2,
-  Aborted = 3,
-  CouplerLost = 4,
-  Timeout = 5,
-  Rejected = 6,
-  Interrupted = 130,
-};
 
 /// The dynamics role of docs/protocol.md, written against that page and the generated IDL types
 /// only: waits for the case, configures the SimpleTrainModel from it, publishes catalog, initial
@@ -55,6 +38,29 @@ class ProtocolAdapter {
  private:
   using Clock = std::chrono::steady_clock;
   using LoadsReader = SampleReader<railcosim::msg::AeroLoads, railcosim::msg::AeroLoadsPubSubType>;
+
+  // The steps of run(), in order.
+  /// Creates the DDS entities and announces that the node waits for the case.
+  void join();
+  /// Waits for the case (at most the startup timeout); couplerParticipant gets its writer.
+  std::optional<railcosim::msg::CaseDescription> waitForCase(std::string& couplerParticipant);
+  /// The exit code if the run cannot go on with what waitForCase() gave.
+  std::optional<int> refuseCase(const std::optional<railcosim::msg::CaseDescription>& caseMsg);
+  /// Trusts the case's writer only, builds (and on a restart restores) the model, publishes the
+  /// initial state and READY; the exit code if that fails.
+  std::optional<int> configure(const railcosim::msg::CaseDescription& c,
+                               const std::string& couplerParticipant);
+  void publishInitialState();
+  /// The time loop: supervision, the queued samples, the bounded wait.
+  int supervise();
+
+  // The time loop's parts.
+  /// Stop signal, the coupler's heartbeat, the idle timeout: the exit code once the run ends.
+  std::optional<int> checkSupervision(Clock::time_point idleDeadline);
+  /// Handles the queued control samples and one applied-loads sample; worked = something was
+  /// taken. The exit code when the run ends.
+  std::optional<int> handleQueued(bool& worked);
+  void dropStaleLoads();
 
   int fail(ExitCode code, railcosim::msg::NodeState state, const std::string& message);
   /// Handles one control sample; returns an exit code when the run ends.
@@ -94,8 +100,8 @@ class ProtocolAdapter {
   std::unique_ptr<
       SampleWriter<railcosim::msg::ChannelSample, railcosim::msg::ChannelSamplePubSubType>>
       channels_;
-  std::unique_ptr<SampleWriter<railcosim::msg::CheckpointReport,
-                               railcosim::msg::CheckpointReportPubSubType>>
+  std::unique_ptr<
+      SampleWriter<railcosim::msg::CheckpointReport, railcosim::msg::CheckpointReportPubSubType>>
       checkpoints_;
   std::unique_ptr<model::SimpleTrainModel> model_;
   const std::atomic<bool>* stop_ = nullptr;
