@@ -1,5 +1,6 @@
 # Shared code of all nodes, in three layers (CMake enforces that core never sees DDS or yaml-cpp):
 #   railcosim_core   plain structs and model interfaces (Eigen only)
+#   railcosim_io     result files of the standalone runners (standard library only)
 #   railcosim_config YAML case handling with validated access (yaml-cpp)
 #   railcosim_dds    Fast DDS participants, typed readers/writers, node scaffolding
 #   railcosim_app    command line and logging shared by the executables
@@ -12,6 +13,11 @@ add_library(railcosim_core STATIC
 target_include_directories(railcosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(railcosim_core PUBLIC Eigen3::Eigen)
 railcosim_warnings(railcosim_core)
+
+add_library(railcosim_io STATIC
+  io/OpenCsv.cpp)
+target_include_directories(railcosim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+railcosim_warnings(railcosim_io)
 
 add_library(railcosim_config STATIC
   config/Bounds.cpp

@@ -7,27 +7,22 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <ostream>
 #include <stdexcept>
 
 #include "dynamics_node/app/MakeDynamicsModel.hpp"
+#include "io/OpenCsv.hpp"
 
 namespace railcosim::dynamics::app {
 namespace {
+
+using railcosim::io::openCsv;
 
 /// A write or flush that failed (full disk, I/O error) ends the run naming the file.
 void checkWritten(const std::ofstream& out, const std::filesystem::path& path) {
   if (!out) {
     throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
   }
-}
-
-std::ofstream openCsv(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << std::setprecision(10);
-  return out;
 }
 
 }  // namespace

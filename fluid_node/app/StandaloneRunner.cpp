@@ -4,21 +4,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <stdexcept>
 #include <vector>
 
 #include "fluid_node/app/MakeFluidModel.hpp"
+#include "io/OpenCsv.hpp"
 
 namespace railcosim::fluid::app {
 namespace {
 
-std::ofstream openCsv(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << std::setprecision(10);
-  return out;
-}
+using railcosim::io::openCsv;
 
 void writeLoads(std::ofstream& out, double t, const core::LoadSet& loads) {
   out << t;
