@@ -54,7 +54,8 @@ target_compile_definitions(railcosim_dds PRIVATE
 railcosim_warnings(railcosim_dds)
 
 add_library(railcosim_app STATIC
-  app/NodeOptions.cpp)
+  app/NodeOptions.cpp
+  app/ReportErrors.cpp)
 target_include_directories(railcosim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(railcosim_app PUBLIC railcosim_dds railcosim_config CLI11::CLI11 spdlog::spdlog)
 railcosim_warnings(railcosim_app)

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/ReportErrors.hpp"
 #include "app/SolverNodeMain.hpp"
 #include "config/CaseDocument.hpp"
 #include "config/ConfigError.hpp"
@@ -20,8 +21,7 @@
 
 namespace {
 
-/// Exit status for user errors in the case or the command line.
-constexpr int kConfigErrorExit = 2;
+using railcosim::app::kConfigErrorExit;
 
 struct Options {
   std::string standaloneCase;
@@ -146,17 +146,11 @@ int main(int argc, char** argv) {
                  "--standalone CASE / --modal CASE / --check CASE)\n";
     return kConfigErrorExit;
   }
-  try {
+  return railcosim::app::reportErrors("dynamics_node", [&] {
     if (!o.checkCase.empty()) return checkCase(o.checkCase);
     if (!o.standaloneCase.empty()) return standalone(o.standaloneCase, o.outDir);
     if (!o.modalCase.empty()) return modal(o.modalCase, o.outDir);
     if (!o.criticalCase.empty()) return criticalSpeed(o.criticalCase, o);
     return runCoupled(node);
-  } catch (const railcosim::config::ConfigError& e) {
-    std::cerr << "dynamics_node: error: " << e.what() << "\n";
-    return kConfigErrorExit;
-  } catch (const std::exception& e) {
-    std::cerr << "dynamics_node: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

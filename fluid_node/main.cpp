@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/ReportErrors.hpp"
 #include "app/SolverNodeMain.hpp"
 #include "config/CaseDocument.hpp"
 #include "config/ConfigError.hpp"
@@ -17,8 +18,7 @@
 
 namespace {
 
-/// Exit status for user errors in the case or the command line.
-constexpr int kConfigErrorExit = 2;
+using railcosim::app::kConfigErrorExit;
 
 struct Options {
   std::string standaloneCase;
@@ -79,15 +79,9 @@ int main(int argc, char** argv) {
                  "CASE / --check CASE)\n";
     return kConfigErrorExit;
   }
-  try {
+  return railcosim::app::reportErrors("fluid_node", [&] {
     if (!o.checkCase.empty()) return checkCase(o.checkCase);
     if (!o.standaloneCase.empty()) return standalone(o.standaloneCase, o.outDir);
     return runCoupled(node);
-  } catch (const railcosim::config::ConfigError& e) {
-    std::cerr << "fluid_node: error: " << e.what() << "\n";
-    return kConfigErrorExit;
-  } catch (const std::exception& e) {
-    std::cerr << "fluid_node: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -1,11 +1,9 @@
 #pragma once
 
 #include <chrono>
-#include <iostream>
 
 #include "app/NodeOptions.hpp"
-#include "config/ConfigError.hpp"
-#include "dds/DdsError.hpp"
+#include "app/ReportErrors.hpp"
 #include "dds/SolverNode.hpp"
 
 namespace railcosim::app {
@@ -14,7 +12,7 @@ namespace railcosim::app {
 /// and user/setup errors turned into a one-line message and an exit code (docs/protocol.md).
 template <class Model>
 int runSolverNode(const NodeOptions& node, typename dds::SolverNode<Model>::Factory factory) {
-  try {
+  return reportErrors(node.name, [&] {
     setupLogging(node.name, node.logLevel);
     dds::SolverNodeOptions o;
     NodeOptions withRole = node;
@@ -30,13 +28,7 @@ int runSolverNode(const NodeOptions& node, typename dds::SolverNode<Model>::Fact
     o.checkpointDir = node.checkpointDir;
     dds::SolverNode<Model> solver(std::move(o), std::move(factory));
     return solver.run(installStopSignals());
-  } catch (const config::ConfigError& e) {
-    std::cerr << node.name << ": error: " << e.what() << "\n";
-    return static_cast<int>(dds::NodeExit::ConfigError);
-  } catch (const std::exception& e) {
-    std::cerr << node.name << ": error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace railcosim::app

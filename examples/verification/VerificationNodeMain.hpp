@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/ReportErrors.hpp"
 #include "app/SolverNodeMain.hpp"
 #include "config/CaseDocument.hpp"
 #include "coupler_node/config/WholeCaseCheck.hpp"
@@ -31,17 +32,18 @@ int runVerificationNode(int argc, char** argv, const std::string& description,
     return std::make_unique<Model>(readVerificationSettings(text, name));
   };
   if (!check.empty()) {
-    try {
-      const auto doc = config::CaseDocument::fromFile(check);
-      factory(doc.text(), check);
-      // The whole case, as coupler_node --check reads it (docs/case-format.md).
-      coupler::WholeCaseCheck::run(
-          doc, {coupler::WholeCaseCheck::kUnknown, coupler::WholeCaseCheck::kUnknown});
-      return 0;
-    } catch (const std::exception& e) {
-      std::cerr << node.name << ": error: " << e.what() << "\n";
-      return 2;
-    }
+    // Every error of the check is a user error (exit 2).
+    return app::reportErrors(
+        node.name,
+        [&] {
+          const auto doc = config::CaseDocument::fromFile(check);
+          factory(doc.text(), check);
+          // The whole case, as coupler_node --check reads it (docs/case-format.md).
+          coupler::WholeCaseCheck::run(
+              doc, {coupler::WholeCaseCheck::kUnknown, coupler::WholeCaseCheck::kUnknown});
+          return 0;
+        },
+        app::kConfigErrorExit);
   }
   return app::runSolverNode<Role>(node, factory);
 }

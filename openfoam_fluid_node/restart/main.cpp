@@ -11,7 +11,7 @@
 
 #include "RestartPoint.hpp"
 #include "app/NodeOptions.hpp"
-#include "config/ConfigError.hpp"
+#include "app/ReportErrors.hpp"
 
 int main(int argc, char** argv) {
   using namespace railcosim;
@@ -26,33 +26,30 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
-  try {
-    app::setupLogging(node.name + "-restart-point", "warn");
-    app::NodeOptions withRole = node;
-    if (withRole.identity.empty()) withRole.identity = "fluid";
-    openfoam::RestartPoint::Options o;
-    o.dds = app::toDdsSettings(withRole);
-    o.nodeName = node.name;
-    o.checkpointDir = node.checkpointDir;
-    o.foamCase = foamCase;
-    o.timeout = std::chrono::milliseconds(static_cast<long>(node.startupTimeout_s * 1e3));
-    const openfoam::RestartPoint::Result point = openfoam::RestartPoint(o).find();
-    std::cout << "restart=" << (point.restart ? 1 : 0) << "\n";
-    if (point.restart) {
-      std::cout << "step=" << point.step << "\n";
-      if (point.error.empty()) {
-        std::cout << "start_time=" << point.timeName << "\n"
-                  << "check_s=" << point.check_s << "\n";
-      } else {
-        std::cout << "error=" << point.error << "\n";
-      }
-    }
-    return 0;
-  } catch (const config::ConfigError& e) {
-    std::cerr << "openfoam_restart_point: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "openfoam_restart_point: error: " << e.what() << "\n";
-    return 5;
-  }
+  return app::reportErrors(
+      "openfoam_restart_point",
+      [&] {
+        app::setupLogging(node.name + "-restart-point", "warn");
+        app::NodeOptions withRole = node;
+        if (withRole.identity.empty()) withRole.identity = "fluid";
+        openfoam::RestartPoint::Options o;
+        o.dds = app::toDdsSettings(withRole);
+        o.nodeName = node.name;
+        o.checkpointDir = node.checkpointDir;
+        o.foamCase = foamCase;
+        o.timeout = std::chrono::milliseconds(static_cast<long>(node.startupTimeout_s * 1e3));
+        const openfoam::RestartPoint::Result point = openfoam::RestartPoint(o).find();
+        std::cout << "restart=" << (point.restart ? 1 : 0) << "\n";
+        if (point.restart) {
+          std::cout << "step=" << point.step << "\n";
+          if (point.error.empty()) {
+            std::cout << "start_time=" << point.timeName << "\n"
+                      << "check_s=" << point.check_s << "\n";
+          } else {
+            std::cout << "error=" << point.error << "\n";
+          }
+        }
+        return 0;
+      },
+      5);
 }
