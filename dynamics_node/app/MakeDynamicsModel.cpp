@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
+#include "dynamics_node/io/IrregularityCsv.hpp"
 #include "track/ChinaBallastlessSpectrum.hpp"
 #include "track/GermanSpectrum.hpp"
-#include "track/IrregularityCsv.hpp"
 #include "track/IrregularityGenerator.hpp"
 
 namespace railcosim::dynamics::app {
@@ -16,7 +16,7 @@ std::shared_ptr<const track::TrackIrregularity> makeIrregularity(
   if (spec.source == Source::None || spec.scale == 0.0) return nullptr;
   track::IrregularitySample sample;
   if (spec.source == Source::Csv) {
-    sample = spec.csvSample ? *spec.csvSample : track::IrregularityCsv::read(spec.file);
+    sample = spec.csvSample ? *spec.csvSample : io::IrregularityCsv::read(spec.file);
   } else {
     std::unique_ptr<track::IrregularitySpectrum> s;
     if (spec.spectrum == "german-low") {

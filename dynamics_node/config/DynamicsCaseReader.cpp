@@ -9,8 +9,8 @@
 #include "config/InputLimits.hpp"
 #include "config/SharedCaseReader.hpp"
 #include "dynamics_node/config/VehicleFileReader.hpp"
+#include "dynamics_node/io/IrregularityCsv.hpp"
 #include "profiles/ProfileCatalog.hpp"
-#include "track/IrregularityCsv.hpp"
 #include "track/MovingTrackSection.hpp"
 
 namespace railcosim::dynamics::config {
@@ -146,12 +146,137 @@ vehicle::TrackSpec readTrack(const ConfigNode& n) {
   return t;
 }
 
+/// `dynamics.vehicle` inline (self-contained case text, as the coupler publishes it to nodes on
+/// other machines) or `dynamics.vehicle_file` next to the case (same file system).
+void readVehicle(const ConfigNode& dyn, const std::string& caseSource, DynamicsCase& dc) {
+  if (dyn.has("vehicle") == dyn.has("vehicle_file")) {
+    dyn.fail("vehicle",
+             "give exactly one of dynamics.vehicle (inline parameters) and "
+             "dynamics.vehicle_file (a vehicle parameter file)");
+  }
+  if (dyn.has("vehicle")) {
+    dc.train.vehicle = VehicleFileReader::read(dyn.child("vehicle"));
+  } else {
+    dc.vehicleFile = resolve(caseSource, dyn.getString("vehicle_file"));
+    // Read once (bounded, through CaseDocument::fromFile); any error is also located at the key
+    // that names the file.
+    try {
+      dc.train.vehicle = VehicleFileReader::read(dc.vehicleFile);
+    } catch (const railcosim::config::ConfigError& e) {
+      dyn.fail("vehicle_file", e.what());
+    }
+  }
+  if (dyn.has("anti_yaw_dampers"))
+    dc.train.vehicle.antiYawDampers = dyn.getBool("anti_yaw_dampers");
+}
+
+/// Every car must be longer than the vehicle's outer axle span.
+void checkCarLengths(const std::vector<ConfigNode>& cars, const vehicle::TrainSpec& train) {
+  const double bogieExtent_m =
+      2.0 * train.vehicle.bogieSemiSpacing_m + 2.0 * train.vehicle.semiWheelbase_m;
+  for (std::size_t k = 0; k < train.cars.size(); ++k) {
+    if (bogieExtent_m >= train.cars[k].length_m) {
+      cars[k].fail("length_m", "value " + shortNumber(train.cars[k].length_m) +
+                                   " is too short for dynamics_node: the vehicle's outer axles "
+                                   "span " +
+                                   shortNumber(bogieExtent_m) +
+                                   " m (layout.bogie_semi_spacing_m, semi_wheelbase_m); allowed: "
+                                   "longer than that");
+    }
+  }
+}
+
+/// The generation keys of `dynamics.irregularity` and their mutual limits.
+void readGeneration(const ConfigNode& irr, IrregularitySpec& s) {
+  s.spectrum =
+      irr.getEnum("spectrum", {"china-ballastless", "german-low", "german-high"}, s.spectrum);
+  s.generation.seed = static_cast<std::uint64_t>(irr.getInt("seed", 0, 2147483647, 1));
+  s.generation.dx_m = irr.getDouble("dx_m", Bounds::aboveUpTo(0.0, 1.0), 0.25);
+  s.generation.lambdaMin_m = irr.getDouble("lambda_min_m", Bounds::aboveUpTo(0.0, 1000.0), 1.0);
+  s.generation.lambdaMax_m = irr.getDouble("lambda_max_m", Bounds::aboveUpTo(0.0, 10000.0), 120.0);
+  // The period of the generated sample: a fixed default, never derived from the run (the FFT
+  // lines, hence the whole sample, depend on it; docs/track.md §3). Longer runs see it again.
+  s.generation.length_m =
+      irr.getDouble("length_m", Bounds::aboveUpTo(0.0, 1e6), kDefaultIrregularityPeriod_m);
+  if (s.generation.lambdaMin_m < 2.0 * s.generation.dx_m) {
+    irr.fail("lambda_min_m", "value " + std::to_string(s.generation.lambdaMin_m) +
+                                 " is below 2·dx_m (Nyquist); allowed: >= " +
+                                 std::to_string(2.0 * s.generation.dx_m));
+  }
+  if (s.generation.lambdaMax_m <= s.generation.lambdaMin_m ||
+      s.generation.lambdaMax_m > s.generation.length_m) {
+    irr.fail("lambda_max_m", "value " + std::to_string(s.generation.lambdaMax_m) +
+                                 " must be in (lambda_min_m, length_m]");
+  }
+  if (s.source == IrregularitySpec::Source::Spectrum) {
+    try {
+      s.generation.validate();  // the generator's own limits (sample count), at --check time
+    } catch (const std::exception& e) {
+      irr.fail("length_m", e.what());
+    }
+  }
+}
+
+/// `dynamics.irregularity`: a generated sample, a measured CSV file (read and checked here) or
+/// none, with its scale and the ramp in.
+void readIrregularity(const ConfigNode& irr, const std::string& caseSource, DynamicsCase& dc) {
+  IrregularitySpec& s = dc.irregularity;
+  const std::string src = irr.getEnum("source", {"spectrum", "csv", "none"}, "spectrum");
+  s.source = src == "csv"    ? IrregularitySpec::Source::Csv
+             : src == "none" ? IrregularitySpec::Source::None
+                             : IrregularitySpec::Source::Spectrum;
+  readGeneration(irr, s);
+  if (s.source == IrregularitySpec::Source::Csv) {
+    s.file = resolve(caseSource, irr.getString("file"));
+    // Read and checked here, so --check finds a bad file and the run reads it once.
+    try {
+      std::istringstream in(railcosim::config::BoundedFile::read(
+          s.file, railcosim::config::InputLimits::kMaxDataFileBytes, "irregularity file"));
+      s.csvSample = io::IrregularityCsv::read(in, s.file);
+    } catch (const std::exception& e) {
+      irr.fail("file", e.what());
+    }
+  }
+  s.scale = irr.getDouble("scale", Bounds::between(0.0, 10.0), 1.0);
+  s.lateral = irr.getEnum("components", {"vertical_lateral", "vertical"}, "vertical_lateral") ==
+              "vertical_lateral";
+  dc.settings.rampLength_m = irr.getDouble("ramp_length_m", Bounds::between(0.0, 1000.0), 20.0);
+  if (dc.settings.rampLength_m == 0.0) dc.settings.rampLength_m = 1e-9;
+  irr.finish();
+}
+
+void readIntegrator(const ConfigNode& in, vehicle::IntegratorSettings& s) {
+  s.substeps = static_cast<int>(in.getInt("substeps", 1, 100, s.substeps));
+  s.relTol = in.getDouble("rel_tol", Bounds::between(1e-10, 1e-2), s.relTol);
+  s.maxNewtonIterations =
+      static_cast<int>(in.getInt("max_newton_iterations", 2, 50, s.maxNewtonIterations));
+  s.jacobianRefreshSteps =
+      static_cast<int>(in.getInt("jacobian_refresh_steps", 0, 1000000, s.jacobianRefreshSteps));
+  in.finish();
+}
+
+/// From `train`: the speed and the cars' names and lengths (the keys the fluid node shares).
+std::vector<ConfigNode> readTrain(const ConfigNode& train,
+                                  const railcosim::config::SharedCase& shared, DynamicsCase& dc) {
+  using railcosim::config::SharedCaseReader;
+  dc.train.speed_mps = SharedCaseReader::require(shared.train.speed_m_s, train, "speed_m_s", kNode,
+                                                 "the wheelsets roll along the track at it");
+  std::vector<ConfigNode> cars = train.childList("cars", 1, 32);
+  for (std::size_t k = 0; k < shared.train.cars.size(); ++k) {
+    vehicle::CarSpec c;
+    c.name = shared.train.cars[k].name;
+    c.length_m = SharedCaseReader::require(shared.train.cars[k].length_m, cars[k], "length_m",
+                                           kNode, "the bogies are placed in the car");
+    dc.train.cars.push_back(c);
+  }
+  return cars;
+}
+
 }  // namespace
 
 DynamicsCase readDynamicsCase(const railcosim::config::CaseDocument& doc) {
-  using railcosim::config::SharedCaseReader;
   const ConfigNode root = doc.root();
-  const railcosim::config::SharedCase shared = SharedCaseReader::read(doc);
+  const railcosim::config::SharedCase shared = railcosim::config::SharedCaseReader::read(doc);
   DynamicsCase dc;
   dc.t_end_s = shared.run.t_end_s;
   dc.dt_s = shared.run.dt_s;
@@ -163,52 +288,12 @@ DynamicsCase readDynamicsCase(const railcosim::config::CaseDocument& doc) {
   }
 
   const ConfigNode train = root.child("train");
-  dc.train.speed_mps = SharedCaseReader::require(shared.train.speed_m_s, train, "speed_m_s", kNode,
-                                                 "the wheelsets roll along the track at it");
-  const std::vector<ConfigNode> cars = train.childList("cars", 1, 32);
-  for (std::size_t k = 0; k < shared.train.cars.size(); ++k) {
-    vehicle::CarSpec c;
-    c.name = shared.train.cars[k].name;
-    c.length_m = SharedCaseReader::require(shared.train.cars[k].length_m, cars[k], "length_m",
-                                           kNode, "the bogies are placed in the car");
-    dc.train.cars.push_back(c);
-  }
+  const std::vector<ConfigNode> cars = readTrain(train, shared, dc);
   const double noseStart = shared.train.noseStartX_m;
 
   const ConfigNode dyn = root.child("dynamics");
-  // The vehicle inline (self-contained case text, as the coupler publishes it to nodes on other
-  // machines) or from a file next to the case (same file system).
-  if (dyn.has("vehicle") == dyn.has("vehicle_file")) {
-    dyn.fail("vehicle",
-             "give exactly one of dynamics.vehicle (inline parameters) and "
-             "dynamics.vehicle_file (a vehicle parameter file)");
-  }
-  if (dyn.has("vehicle")) {
-    dc.train.vehicle = VehicleFileReader::read(dyn.child("vehicle"));
-  } else {
-    dc.vehicleFile = resolve(doc.sourceName(), dyn.getString("vehicle_file"));
-    // Read once (bounded, through CaseDocument::fromFile); any error is also located at the key
-    // that names the file.
-    try {
-      dc.train.vehicle = VehicleFileReader::read(dc.vehicleFile);
-    } catch (const railcosim::config::ConfigError& e) {
-      dyn.fail("vehicle_file", e.what());
-    }
-  }
-  if (dyn.has("anti_yaw_dampers"))
-    dc.train.vehicle.antiYawDampers = dyn.getBool("anti_yaw_dampers");
-  const double bogieExtent_m =
-      2.0 * dc.train.vehicle.bogieSemiSpacing_m + 2.0 * dc.train.vehicle.semiWheelbase_m;
-  for (std::size_t k = 0; k < dc.train.cars.size(); ++k) {
-    if (bogieExtent_m >= dc.train.cars[k].length_m) {
-      cars[k].fail("length_m", "value " + shortNumber(dc.train.cars[k].length_m) +
-                                   " is too short for dynamics_node: the vehicle's outer axles "
-                                   "span " +
-                                   shortNumber(bogieExtent_m) +
-                                   " m (layout.bogie_semi_spacing_m, semi_wheelbase_m); allowed: "
-                                   "longer than that");
-    }
-  }
+  readVehicle(dyn, doc.sourceName(), dc);
+  checkCarLengths(cars, dc.train);
   if (dc.train.speed_mps < kMinSpeed_m_s) {
     train.fail("speed_m_s", "value " + shortNumber(dc.train.speed_mps) +
                                 " is below 1 m/s, the lowest speed dynamics_node takes: its "
@@ -225,69 +310,8 @@ DynamicsCase readDynamicsCase(const railcosim::config::CaseDocument& doc) {
   if (auto tr = dyn.optionalChild("track")) dc.train.track = readTrack(*tr);
 
   dc.irregularity.generation.length_m = kDefaultIrregularityPeriod_m;
-  if (auto irr = dyn.optionalChild("irregularity")) {
-    IrregularitySpec& s = dc.irregularity;
-    const std::string src = irr->getEnum("source", {"spectrum", "csv", "none"}, "spectrum");
-    s.source = src == "csv"    ? IrregularitySpec::Source::Csv
-               : src == "none" ? IrregularitySpec::Source::None
-                               : IrregularitySpec::Source::Spectrum;
-    s.spectrum =
-        irr->getEnum("spectrum", {"china-ballastless", "german-low", "german-high"}, s.spectrum);
-    s.generation.seed = static_cast<std::uint64_t>(irr->getInt("seed", 0, 2147483647, 1));
-    s.generation.dx_m = irr->getDouble("dx_m", Bounds::aboveUpTo(0.0, 1.0), 0.25);
-    s.generation.lambdaMin_m = irr->getDouble("lambda_min_m", Bounds::aboveUpTo(0.0, 1000.0), 1.0);
-    s.generation.lambdaMax_m =
-        irr->getDouble("lambda_max_m", Bounds::aboveUpTo(0.0, 10000.0), 120.0);
-    // The period of the generated sample: a fixed default, never derived from the run (the FFT
-    // lines, hence the whole sample, depend on it; docs/track.md §3). Longer runs see it again.
-    s.generation.length_m =
-        irr->getDouble("length_m", Bounds::aboveUpTo(0.0, 1e6), kDefaultIrregularityPeriod_m);
-    if (s.generation.lambdaMin_m < 2.0 * s.generation.dx_m) {
-      irr->fail("lambda_min_m", "value " + std::to_string(s.generation.lambdaMin_m) +
-                                    " is below 2·dx_m (Nyquist); allowed: >= " +
-                                    std::to_string(2.0 * s.generation.dx_m));
-    }
-    if (s.generation.lambdaMax_m <= s.generation.lambdaMin_m ||
-        s.generation.lambdaMax_m > s.generation.length_m) {
-      irr->fail("lambda_max_m", "value " + std::to_string(s.generation.lambdaMax_m) +
-                                    " must be in (lambda_min_m, length_m]");
-    }
-    if (s.source == IrregularitySpec::Source::Spectrum) {
-      try {
-        s.generation.validate();  // the generator's own limits (sample count), at --check time
-      } catch (const std::exception& e) {
-        irr->fail("length_m", e.what());
-      }
-    }
-    if (s.source == IrregularitySpec::Source::Csv) {
-      s.file = resolve(doc.sourceName(), irr->getString("file"));
-      // Read and checked here, so --check finds a bad file and the run reads it once.
-      try {
-        std::istringstream in(railcosim::config::BoundedFile::read(
-            s.file, railcosim::config::InputLimits::kMaxDataFileBytes, "irregularity file"));
-        s.csvSample = track::IrregularityCsv::read(in, s.file);
-      } catch (const std::exception& e) {
-        irr->fail("file", e.what());
-      }
-    }
-    s.scale = irr->getDouble("scale", Bounds::between(0.0, 10.0), 1.0);
-    s.lateral = irr->getEnum("components", {"vertical_lateral", "vertical"}, "vertical_lateral") ==
-                "vertical_lateral";
-    dc.settings.rampLength_m = irr->getDouble("ramp_length_m", Bounds::between(0.0, 1000.0), 20.0);
-    if (dc.settings.rampLength_m == 0.0) dc.settings.rampLength_m = 1e-9;
-    irr->finish();
-  }
-
-  if (auto in = dyn.optionalChild("integrator")) {
-    vehicle::IntegratorSettings& s = dc.settings.integrator;
-    s.substeps = static_cast<int>(in->getInt("substeps", 1, 100, s.substeps));
-    s.relTol = in->getDouble("rel_tol", Bounds::between(1e-10, 1e-2), s.relTol);
-    s.maxNewtonIterations =
-        static_cast<int>(in->getInt("max_newton_iterations", 2, 50, s.maxNewtonIterations));
-    s.jacobianRefreshSteps =
-        static_cast<int>(in->getInt("jacobian_refresh_steps", 0, 1000000, s.jacobianRefreshSteps));
-    in->finish();
-  }
+  if (auto irr = dyn.optionalChild("irregularity")) readIrregularity(*irr, doc.sourceName(), dc);
+  if (auto in = dyn.optionalChild("integrator")) readIntegrator(*in, dc.settings.integrator);
   const std::string li = dyn.getEnum("loads_interpolation", {"linear", "hold"}, "linear");
   dc.settings.loadInterpolation =
       li == "hold" ? vehicle::LoadInterpolation::Hold : vehicle::LoadInterpolation::Linear;

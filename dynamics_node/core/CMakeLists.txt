@@ -35,8 +35,8 @@ add_library(railcosim_track STATIC
   track/FftwPlan.cpp
   track/IrregularityGenerator.cpp
   track/WelchPsd.cpp
+  track/IrregularitySample.cpp
   track/TrackIrregularity.cpp
-  track/IrregularityCsv.cpp
   track/TrackReceptance.cpp
   track/MovingTrackSection.cpp
   track/DiscreteSupportTrack.cpp)

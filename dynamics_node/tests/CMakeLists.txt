@@ -22,7 +22,8 @@ if(RAILCOSIM_BUILD_TESTS)
     IrregularityGeneratorTest.cpp
     TrackIrregularityTest.cpp
     MovingTrackSectionTest.cpp)
-  target_link_libraries(railcosim_track_tests PRIVATE railcosim_track GTest::gtest_main)
+  target_link_libraries(railcosim_track_tests PRIVATE railcosim_track railcosim_dynamics_io
+                                                      GTest::gtest_main)
   railcosim_warnings(railcosim_track_tests)
   gtest_discover_tests(railcosim_track_tests TEST_PREFIX "track." DISCOVERY_TIMEOUT 30)
 endif()

@@ -6,11 +6,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "dynamics_node/io/IrregularityCsv.hpp"
 #include "track/ChinaBallastlessSpectrum.hpp"
-#include "track/IrregularityCsv.hpp"
 #include "track/IrregularityGenerator.hpp"
 
 using namespace railcosim::dynamics::track;
+using railcosim::dynamics::io::IrregularityCsv;
 
 // A single harmonic sampled at 10 points per wavelength: cubic Hermite with exact slopes has the
 // error bound h^4 max|f(4)| / 384 (de Boor, A Practical Guide to Splines, ch. II), here

@@ -13,5 +13,5 @@ target_link_libraries(railcosim-contact PRIVATE railcosim_contact railcosim_tool
 railcosim_warnings(railcosim-contact)
 
 add_executable(railcosim-track TrackTool.cpp)
-target_link_libraries(railcosim-track PRIVATE railcosim_track CLI11::CLI11)
+target_link_libraries(railcosim-track PRIVATE railcosim_track railcosim_dynamics_io CLI11::CLI11)
 railcosim_warnings(railcosim-track)

@@ -17,6 +17,11 @@ struct IrregularitySample {
   std::array<std::vector<double>, 4> value;
   std::array<std::vector<double>, 4> slope;
 
+  /// A measured (not periodic) sample from its values [m] at x0 + i·dx, one vector per
+  /// Component; slopes by central differences (one-sided at the ends).
+  static IrregularitySample measured(double x0_m, double dx_m,
+                                     std::array<std::vector<double>, 4> values);
+
   std::size_t size() const { return value[0].size(); }
   const std::vector<double>& of(Component c) const { return value[static_cast<int>(c)]; }
 };
