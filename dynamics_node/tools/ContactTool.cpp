@@ -79,6 +79,111 @@ std::ostream& output(const std::string& path, std::ofstream& file) {
   return file;
 }
 
+/// The `creep` subcommand's contact and creepages, in the units of the command line.
+struct CreepOptions {
+  std::string model = "fastsim";
+  double aMm = 6, bMm = 4, fn = 6e4, mu = 0.3, gGpa = 82, nu = 0.28, xi = 0, eta = 0, phi = 0;
+  int grid = 40;
+};
+
+CLI::App* addCreep(CLI::App& app, CreepOptions& o, std::string& out) {
+  auto* k = app.add_subcommand("creep", "creep forces of one contact for one creepage set");
+  k->add_option("--model", o.model, "fastsim | linear | she")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fastsim", "linear", "she"}));
+  k->add_option("--a-mm", o.aMm, "semi-axis along the rolling direction")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 100.0));
+  k->add_option("--b-mm", o.bMm, "lateral semi-axis")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-3, 100.0));
+  k->add_option("--fn-n", o.fn, "normal load")->capture_default_str()->check(CLI::Range(0.0, 1e7));
+  k->add_option("--mu", o.mu, "friction coefficient")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 2.0));
+  k->add_option("--g-gpa", o.gGpa, "shear modulus")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 500.0));
+  k->add_option("--nu", o.nu, "Poisson ratio")->capture_default_str()->check(CLI::Range(0.0, 0.5));
+  k->add_option("--xi", o.xi, "longitudinal creepage")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 1.0));
+  k->add_option("--eta", o.eta, "lateral creepage")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 1.0));
+  k->add_option("--phi-per-m", o.phi, "spin creepage [1/m]")
+      ->capture_default_str()
+      ->check(CLI::Range(-100.0, 100.0));
+  k->add_option("--grid", o.grid, "FASTSIM strips = elements per strip")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 400));
+  k->add_option("--out", out, "write CSV to this file instead of stdout");
+  return k;
+}
+
+/// `geometry`: the rigid contact solution for each lateral displacement in yRange.
+void writeGeometry(std::ostream& os, const PairOptions& geo, const std::string& yRange) {
+  const auto ys = tools::parseRange(yRange, "--y-mm");
+  const Pair p = makePair(geo);
+  os << "y_mm,roll_rad,dz_mm,r_left_mm,r_right_mm,delta_r_mm,gamma_left_rad,"
+        "gamma_right_rad,contact_left_wheel_mm,contact_right_wheel_mm,contact_left_rail_mm,"
+        "contact_right_rail_mm,points_left,points_right\n";
+  char buf[512];
+  for (double y : ys) {
+    const auto rc = p.geom->solveRigid(y);
+    const auto& L = rc.leftContact();
+    const auto& R = rc.rightContact();
+    std::snprintf(
+        buf, sizeof buf, "%.4f,%.9e,%.6f,%.6f,%.6f,%.6f,%.8f,%.8f,%.4f,%.4f,%.4f,%.4f,%d,%d\n", y,
+        rc.roll_rad, rc.dz_mm, L.radius_mm, R.radius_mm, rc.deltaR_mm(), L.gamma_rad, R.gamma_rad,
+        L.sWheel_mm, R.sWheel_mm, L.sRail_mm, R.sRail_mm, rc.pointsLeft, rc.pointsRight);
+    os << buf;
+  }
+}
+
+/// `conicity`: the equivalent conicity for each amplitude in ampRange.
+void writeConicity(std::ostream& os, const PairOptions& con, const std::string& ampRange) {
+  const auto amps = tools::parseRange(ampRange, "--amplitude-mm");
+  for (double a : amps) {
+    if (!(a > 0.0 && a <= 15.0)) {
+      throw std::invalid_argument("--amplitude-mm: values must be in (0, 15] mm");
+    }
+  }
+  const Pair p = makePair(con);
+  os << "amplitude_mm,conicity\n";
+  char buf[512];
+  for (double a : amps) {
+    std::snprintf(buf, sizeof buf, "%.4f,%.6f\n", a, p.geom->equivalentConicity(a));
+    os << buf;
+  }
+}
+
+/// `creep`: the forces of the chosen creep law.
+void writeCreep(std::ostream& os, const CreepOptions& o) {
+  contact::CreepInput in;
+  in.a_m = o.aMm * 1e-3;
+  in.b_m = o.bMm * 1e-3;
+  in.normalLoad_N = o.fn;
+  in.friction = o.mu;
+  in.shearModulus_Pa = o.gGpa * 1e9;
+  in.poisson = o.nu;
+  in.xi = o.xi;
+  in.eta = o.eta;
+  in.phi_1pm = o.phi;
+  contact::CreepForce f;
+  if (o.model == "linear") {
+    f = contact::LinearCreep::forces(in);
+  } else if (o.model == "she") {
+    f = contact::ShenHedrickElkins::forces(in);
+  } else {
+    f = contact::Fastsim(o.grid, o.grid).forces(in);
+  }
+  os << "fx_n,fy_n,mz_nm\n";
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%.6e,%.6e,%.6e\n", f.fx_N, f.fy_N, f.mz_Nm);
+  os << buf;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,40 +208,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   c->add_option("--out", out, "write CSV to this file instead of stdout");
 
-  std::string model = "fastsim";
-  double aMm = 6, bMm = 4, fn = 6e4, mu = 0.3, gGpa = 82, nu = 0.28, xi = 0, eta = 0, phi = 0;
-  int grid = 40;
-  auto* k = app.add_subcommand("creep", "creep forces of one contact for one creepage set");
-  k->add_option("--model", model, "fastsim | linear | she")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"fastsim", "linear", "she"}));
-  k->add_option("--a-mm", aMm, "semi-axis along the rolling direction")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-3, 100.0));
-  k->add_option("--b-mm", bMm, "lateral semi-axis")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-3, 100.0));
-  k->add_option("--fn-n", fn, "normal load")->capture_default_str()->check(CLI::Range(0.0, 1e7));
-  k->add_option("--mu", mu, "friction coefficient")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 2.0));
-  k->add_option("--g-gpa", gGpa, "shear modulus")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 500.0));
-  k->add_option("--nu", nu, "Poisson ratio")->capture_default_str()->check(CLI::Range(0.0, 0.5));
-  k->add_option("--xi", xi, "longitudinal creepage")
-      ->capture_default_str()
-      ->check(CLI::Range(-1.0, 1.0));
-  k->add_option("--eta", eta, "lateral creepage")
-      ->capture_default_str()
-      ->check(CLI::Range(-1.0, 1.0));
-  k->add_option("--phi-per-m", phi, "spin creepage [1/m]")
-      ->capture_default_str()
-      ->check(CLI::Range(-100.0, 100.0));
-  k->add_option("--grid", grid, "FASTSIM strips = elements per strip")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 400));
-  k->add_option("--out", out, "write CSV to this file instead of stdout");
+  CreepOptions creep;
+  auto* k = addCreep(app, creep, out);
 
   try {
     app.parse(argc, argv);
@@ -147,59 +220,12 @@ int main(int argc, char** argv) {
   try {
     std::ofstream file;
     std::ostream& os = output(out, file);
-    char buf[512];
     if (*g) {
-      const auto ys = tools::parseRange(yRange, "--y-mm");
-      const Pair p = makePair(geo);
-      os << "y_mm,roll_rad,dz_mm,r_left_mm,r_right_mm,delta_r_mm,gamma_left_rad,"
-            "gamma_right_rad,contact_left_wheel_mm,contact_right_wheel_mm,contact_left_rail_mm,"
-            "contact_right_rail_mm,points_left,points_right\n";
-      for (double y : ys) {
-        const auto rc = p.geom->solveRigid(y);
-        const auto& L = rc.leftContact();
-        const auto& R = rc.rightContact();
-        std::snprintf(buf, sizeof buf,
-                      "%.4f,%.9e,%.6f,%.6f,%.6f,%.6f,%.8f,%.8f,%.4f,%.4f,%.4f,%.4f,%d,%d\n", y,
-                      rc.roll_rad, rc.dz_mm, L.radius_mm, R.radius_mm, rc.deltaR_mm(), L.gamma_rad,
-                      R.gamma_rad, L.sWheel_mm, R.sWheel_mm, L.sRail_mm, R.sRail_mm, rc.pointsLeft,
-                      rc.pointsRight);
-        os << buf;
-      }
+      writeGeometry(os, geo, yRange);
     } else if (*c) {
-      const auto amps = tools::parseRange(ampRange, "--amplitude-mm");
-      for (double a : amps) {
-        if (!(a > 0.0 && a <= 15.0)) {
-          throw std::invalid_argument("--amplitude-mm: values must be in (0, 15] mm");
-        }
-      }
-      const Pair p = makePair(con);
-      os << "amplitude_mm,conicity\n";
-      for (double a : amps) {
-        std::snprintf(buf, sizeof buf, "%.4f,%.6f\n", a, p.geom->equivalentConicity(a));
-        os << buf;
-      }
+      writeConicity(os, con, ampRange);
     } else if (*k) {
-      contact::CreepInput in;
-      in.a_m = aMm * 1e-3;
-      in.b_m = bMm * 1e-3;
-      in.normalLoad_N = fn;
-      in.friction = mu;
-      in.shearModulus_Pa = gGpa * 1e9;
-      in.poisson = nu;
-      in.xi = xi;
-      in.eta = eta;
-      in.phi_1pm = phi;
-      contact::CreepForce f;
-      if (model == "linear") {
-        f = contact::LinearCreep::forces(in);
-      } else if (model == "she") {
-        f = contact::ShenHedrickElkins::forces(in);
-      } else {
-        f = contact::Fastsim(grid, grid).forces(in);
-      }
-      os << "fx_n,fy_n,mz_nm\n";
-      std::snprintf(buf, sizeof buf, "%.6e,%.6e,%.6e\n", f.fx_N, f.fy_N, f.mz_Nm);
-      os << buf;
+      writeCreep(os, creep);
     }
   } catch (const std::exception& e) {
     std::cerr << "railcosim-contact: error: " << e.what() << "\n";

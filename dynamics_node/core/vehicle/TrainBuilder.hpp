@@ -1,8 +1,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "contact/WheelRailContact.hpp"
+#include "track/MovingTrackSection.hpp"
 #include "vehicle/MultibodySystem.hpp"
 #include "vehicle/TrainLayout.hpp"
 #include "vehicle/TrainSpec.hpp"
@@ -22,6 +24,31 @@ class TrainBuilder {
   static std::unique_ptr<MultibodySystem> build(const TrainSpec& spec,
                                                 const contact::WheelRailContact& contact,
                                                 TrainLayout& layout);
+
+ private:
+  // One build in progress. The add steps run in the order of the coordinates and elements (the
+  // numbering of the system's state depends on it).
+  TrainBuilder(const TrainSpec& spec, const contact::WheelRailContact& contact);
+  void addTrackGround();
+  TrainLayout::Car addCar(double xCar);
+  void addCoupling(int aheadBody, int body, double xEnd);
+  void addBogie(TrainLayout::Car& car, int bi, double xB);
+  void addWheelset(TrainLayout::Car& car, std::size_t index, int bogie, double xB, double xW);
+  void addTrackSection(TrainLayout::Car& car, std::size_t index, double xW,
+                       ContactWheelset& contactWs);
+  void addAxleBox(const AttachmentFrame& wf, int bogie, double xW, double inward, double s);
+  void addSecondary(int body, int bogie, double xB);
+
+  const TrainSpec& spec_;
+  const VehicleParams& p_;
+  const double g_;              ///< [m/s²]
+  const double r0_;             ///< nominal wheel radius [m]
+  const double wsMass_;         ///< wheelset with its axle boxes [kg]
+  const double airSpringLoad_;  ///< static load of one air spring [N]
+  const double primaryLoad_;    ///< static load of one primary spring [N]
+  std::unique_ptr<MultibodySystem> sys_;
+  std::optional<track::MovingTrackSection> section_;  ///< slab track only
+  int ground_ = -1;                                   ///< frame of the slab supports
 };
 
 }  // namespace railcosim::dynamics::vehicle
