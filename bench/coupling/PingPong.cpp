@@ -104,6 +104,80 @@ class Pinger final : public fdds::DataReaderListener {
   long last = -1;
 };
 
+/// Pong role: answers pings until the last one (or 5 minutes); the exit code.
+int runPong(Participant& p, fdds::Topic* pingTopic, fdds::Topic* pongTopic, bool onListener) {
+  fdds::DataWriter* w = p.publisher()->create_datawriter(pongTopic, p.writerQos(TopicKind::Data));
+  Ponger ponger(w, onListener);
+  fdds::DataReader* r =
+      p.subscriber()->create_datareader(pingTopic, p.readerQos(TopicKind::Data), &ponger);
+  if (w == nullptr || r == nullptr) throw railcosim::dds::DdsError("pong entities");
+  const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  if (!onListener) {
+    ponger.serve(until);
+  } else {
+    while (!ponger.done && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  r->set_listener(nullptr);
+  return ponger.done ? 0 : 1;
+}
+
+/// Waits up to 30 s until the ping writer and reader both matched the pong side.
+bool matchPeer(fdds::DataWriter* w, fdds::DataReader* r) {
+  fdds::PublicationMatchedStatus pm;
+  fdds::SubscriptionMatchedStatus sm;
+  const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    w->get_publication_matched_status(pm);
+    r->get_subscription_matched_status(sm);
+  } while ((pm.current_count < 1 || sm.current_count < 1) &&
+           std::chrono::steady_clock::now() < matchUntil);
+  return pm.current_count >= 1 && sm.current_count >= 1;
+}
+
+/// Ping role: `count` timed round trips after a warm-up; prints "median_us p99_us count".
+int runPing(Participant& p, fdds::Topic* pingTopic, fdds::Topic* pongTopic,
+            const std::string& runId, int count, int bodies) {
+  fdds::DataWriter* w = p.publisher()->create_datawriter(pingTopic, p.writerQos(TopicKind::Data));
+  Pinger pinger;
+  fdds::DataReader* r =
+      p.subscriber()->create_datareader(pongTopic, p.readerQos(TopicKind::Data), &pinger);
+  if (w == nullptr || r == nullptr) throw railcosim::dds::DdsError("ping entities");
+  if (!matchPeer(w, r)) {
+    std::cerr << "railcosim_pingpong: no pong peer matched within 30 s\n";
+    return 1;
+  }
+  railcosim::msg::BodyKinematics out;
+  out.header().run_id(runId);
+  out.bodies().resize(static_cast<std::size_t>(bodies));
+  std::vector<double> rtt;
+  const int warmup = 200;
+  for (int i = 0; i < count + warmup; ++i) {
+    out.header().step(static_cast<uint32_t>(i));
+    out.header().iteration(i + 1 == count + warmup ? 0xFFFFFFFEu : 0u);
+    for (auto& b : out.bodies()) b.acc()[2] = i * 1e-3;
+    const auto t0 = std::chrono::steady_clock::now();
+    w->write(&out);
+    std::unique_lock<std::mutex> lock(pinger.m);
+    if (!pinger.cv.wait_for(lock, std::chrono::seconds(5), [&] { return pinger.last == i; })) {
+      std::cerr << "railcosim_pingpong: no answer to ping " << i << " within 5 s\n";
+      return 1;
+    }
+    if (i >= warmup) {
+      rtt.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  r->set_listener(nullptr);
+  std::sort(rtt.begin(), rtt.end());
+  std::cout << rtt[rtt.size() / 2] << " " << rtt[rtt.size() * 99 / 100] << " " << rtt.size()
+            << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,70 +201,8 @@ int main(int argc, char** argv) {
     Participant p(s, "pingpong-" + role);
     auto* pingTopic = p.topic<railcosim::msg::BodyKinematics>("bench/ping");
     auto* pongTopic = p.topic<railcosim::msg::AeroLoads>("bench/pong");
-    if (role == "pong") {
-      fdds::DataWriter* w =
-          p.publisher()->create_datawriter(pongTopic, p.writerQos(TopicKind::Data));
-      Ponger ponger(w, answerOn == "listener");
-      fdds::DataReader* r =
-          p.subscriber()->create_datareader(pingTopic, p.readerQos(TopicKind::Data), &ponger);
-      if (w == nullptr || r == nullptr) throw railcosim::dds::DdsError("pong entities");
-      const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-      if (answerOn == "main") {
-        ponger.serve(until);
-      } else {
-        while (!ponger.done && std::chrono::steady_clock::now() < until) {
-          std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        }
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      r->set_listener(nullptr);
-      return ponger.done ? 0 : 1;
-    }
-    fdds::DataWriter* w = p.publisher()->create_datawriter(pingTopic, p.writerQos(TopicKind::Data));
-    Pinger pinger;
-    fdds::DataReader* r =
-        p.subscriber()->create_datareader(pongTopic, p.readerQos(TopicKind::Data), &pinger);
-    if (w == nullptr || r == nullptr) throw railcosim::dds::DdsError("ping entities");
-    fdds::PublicationMatchedStatus pm;
-    fdds::SubscriptionMatchedStatus sm;
-    const auto matchUntil = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    do {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      w->get_publication_matched_status(pm);
-      r->get_subscription_matched_status(sm);
-    } while ((pm.current_count < 1 || sm.current_count < 1) &&
-             std::chrono::steady_clock::now() < matchUntil);
-    if (pm.current_count < 1 || sm.current_count < 1) {
-      std::cerr << "railcosim_pingpong: no pong peer matched within 30 s\n";
-      return 1;
-    }
-    railcosim::msg::BodyKinematics out;
-    out.header().run_id(runId);
-    out.bodies().resize(static_cast<std::size_t>(bodies));
-    std::vector<double> rtt;
-    const int warmup = 200;
-    for (int i = 0; i < count + warmup; ++i) {
-      out.header().step(static_cast<uint32_t>(i));
-      out.header().iteration(i + 1 == count + warmup ? 0xFFFFFFFEu : 0u);
-      for (auto& b : out.bodies()) b.acc()[2] = i * 1e-3;
-      const auto t0 = std::chrono::steady_clock::now();
-      w->write(&out);
-      std::unique_lock<std::mutex> lock(pinger.m);
-      if (!pinger.cv.wait_for(lock, std::chrono::seconds(5), [&] { return pinger.last == i; })) {
-        std::cerr << "railcosim_pingpong: no answer to ping " << i << " within 5 s\n";
-        return 1;
-      }
-      if (i >= warmup) {
-        rtt.push_back(
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                .count());
-      }
-    }
-    r->set_listener(nullptr);
-    std::sort(rtt.begin(), rtt.end());
-    std::cout << rtt[rtt.size() / 2] << " " << rtt[rtt.size() * 99 / 100] << " " << rtt.size()
-              << "\n";
-    return 0;
+    if (role == "pong") return runPong(p, pingTopic, pongTopic, answerOn == "listener");
+    return runPing(p, pingTopic, pongTopic, runId, count, bodies);
   } catch (const std::exception& e) {
     std::cerr << "railcosim_pingpong: error: " << e.what() << "\n";
     return 1;

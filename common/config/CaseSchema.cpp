@@ -1,6 +1,7 @@
 #include "config/CaseSchema.hpp"
 
 #include <cctype>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -91,10 +92,9 @@ CaseKey list(std::string path, std::int64_t lo, std::int64_t hi, std::string mea
 
 const double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<CaseKey> declare() {
-  const Bounds tol = Bounds::aboveUpTo(0.0, 1.0);
+/// `run`: the time window and the coupler's waits.
+std::vector<CaseKey> runKeys() {
   return {
-      // run
       section("run", "the physical time window and the coupler's waits", true),
       numberRequired("run.t_end_s", Bounds::aboveUpTo(0.0, 1.0e5),
                      "end of the simulated time; time starts at 0"),
@@ -110,16 +110,21 @@ std::vector<CaseKey> declare() {
              "one solver answer must arrive within this"),
       number("run.timeouts.peer_s", Bounds::between(0.5, 60.0), 2.5,
              "heartbeat silence after which a node is lost"),
-      // train
+  };
+}
+
+/// `train`: speed, start, shape and cars.
+std::vector<CaseKey> trainKeys() {
+  return {
       section("train", "the train: speed, start, shape and its cars (bodies)", true),
-      note(number("train.speed_m_s", Bounds::aboveUpTo(0.0, 200.0), 0.0,
-                  "constant running speed", "fluid, dynamics"),
+      note(number("train.speed_m_s", Bounds::aboveUpTo(0.0, 200.0), 0.0, "constant running speed",
+                  "fluid, dynamics"),
            "required by the fluid and dynamics nodes"),
       number("train.nose_start_x_m", Bounds::between(-1.0e5, 1.0e5), 0.0,
              "nose position at t = 0 in the track frame (tunnel entrance portal at x = 0)"),
-      note(number("train.area_m2", Bounds::aboveUpTo(0.0, 50.0), 0.0, "cross-section area",
-                  "fluid"),
-           "required by the fluid node"),
+      note(
+          number("train.area_m2", Bounds::aboveUpTo(0.0, 50.0), 0.0, "cross-section area", "fluid"),
+          "required by the fluid node"),
       note(number("train.perimeter_m", Bounds::aboveUpTo(0.0, 50.0), 0.0,
                   "wetted perimeter of the cross-section", "fluid"),
            "required by the fluid node"),
@@ -151,7 +156,12 @@ std::vector<CaseKey> declare() {
       note(number("train.cars[].length_m", Bounds::aboveUpTo(0.0, 100.0), 0.0, "car length",
                   "fluid, dynamics"),
            "required by the fluid and dynamics nodes"),
-      // tunnel
+  };
+}
+
+/// `tunnel`: geometry and portals.
+std::vector<CaseKey> tunnelKeys() {
+  return {
       section("tunnel", "the tunnel (fluid model tunnel1d; optional otherwise)"),
       numberRequired("tunnel.length_m", Bounds::between(10.0, 1.0e5), "portal to portal"),
       numberRequired("tunnel.area_m2", Bounds::aboveUpTo(0.0, 1000.0),
@@ -165,8 +175,15 @@ std::vector<CaseKey> declare() {
       number("tunnel.portal.end_correction_factor", Bounds::between(0.0, 2.0), 0.61,
              "acoustic end correction delta = factor * sqrt(A / pi)"),
       boolean("tunnel.portal.radiation", true, "radiation impedance at the open ends"),
-      // coupling
-      section("coupling", "how fluid and dynamics are coupled (coupler); required for a coupled run"),
+  };
+}
+
+/// `coupling`: scheme, acceleration, convergence and checkpoints.
+std::vector<CaseKey> couplingKeys() {
+  const Bounds tol = Bounds::aboveUpTo(0.0, 1.0);
+  return {
+      section("coupling",
+              "how fluid and dynamics are coupled (coupler); required for a coupled run"),
       choice("coupling.mode", {"none", "one_way", "explicit", "implicit"}, "",
              "see docs/protocol.md section 4"),
       choice("coupling.scheme", {"serial", "parallel"}, "serial",
@@ -189,8 +206,9 @@ std::vector<CaseKey> declare() {
       number("coupling.kinematics_tolerance.absolute", Bounds::between(0.0, kInf), 0.0,
              "RMS of the unscaled residual in SI units (0 = unused)"),
       section("coupling.loads_tolerance", "per-quantity override of the tolerance"),
-      note(number("coupling.loads_tolerance.relative", tol, 1e-6, "relative tolerance of the loads"),
-           "coupling.tolerance"),
+      note(
+          number("coupling.loads_tolerance.relative", tol, 1e-6, "relative tolerance of the loads"),
+          "coupling.tolerance"),
       number("coupling.loads_tolerance.absolute", Bounds::between(0.0, kInf), 0.0,
              "RMS of the unscaled residual in SI units (0 = unused)"),
       integer("coupling.min_iterations", 1, 1000, 1, "at most max_iterations"),
@@ -209,7 +227,12 @@ std::vector<CaseKey> declare() {
       number("coupling.checkpoint.interval_s", Bounds::between(0.0, 1e9), 0.0,
              "or every this much simulated time, a whole multiple of run.dt_s (0 = off)"),
       integer("coupling.checkpoint.keep", 1, 1000, 2, "complete checkpoints kept, newest"),
-      // launch
+  };
+}
+
+/// `launch`: run_case.sh's default node commands.
+std::vector<CaseKey> launchKeys() {
+  return {
       section("launch", "default node commands of run_case.sh"),
       text("launch.fluid", "",
            "fluid-role command: a program in the build's bin folder or a path, plus arguments"),
@@ -217,12 +240,21 @@ std::vector<CaseKey> declare() {
   };
 }
 
+/// Every key of the shared sections, in the order of the generated documentation.
+std::vector<CaseKey> declare() {
+  std::vector<CaseKey> keys;
+  for (auto part : {runKeys, trainKeys, tunnelKeys, couplingKeys, launchKeys}) {
+    std::vector<CaseKey> p = part();
+    keys.insert(keys.end(), std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
+  }
+  return keys;
+}
+
 }  // namespace
 
 const std::vector<std::string>& CaseSchema::sections() {
-  static const std::vector<std::string> s = {"run",      "train",        "tunnel", "coupling",
-                                             "launch",   "fluid",        "dynamics",
-                                             "verification", "nodes"};
+  static const std::vector<std::string> s = {
+      "run", "train", "tunnel", "coupling", "launch", "fluid", "dynamics", "verification", "nodes"};
   return s;
 }
 

@@ -206,6 +206,69 @@ void readLoads(const ConfigNode& fluid, FluidSpec* spec) {
   loads->finish();
 }
 
+/// `fluid.model`: the environment fluid_node solves (openfoam belongs to openfoam_fluid_node).
+EnvironmentKind readModel(const ConfigNode& fluid) {
+  const std::string model = fluid.getEnum("model", {"tunnel1d", "open_air", "openfoam"});
+  if (model == "openfoam") {
+    fluid.fail("model",
+               "'openfoam' is the model of openfoam_fluid_node, not of fluid_node "
+               "(run_case.sh picks it without launch.fluid; docs/openfoam.md)");
+  }
+  return model == "tunnel1d" ? EnvironmentKind::Tunnel1d : EnvironmentKind::OpenAir;
+}
+
+void readAtmosphere(const ConfigNode& atm, FluidSpec* spec) {
+  spec->atmosphere.pressure_pa =
+      atm.getDouble("pressure_pa", Bounds::between(5e4, 1.2e5), spec->atmosphere.pressure_pa);
+  spec->atmosphere.temperature_k =
+      atm.getDouble("temperature_k", Bounds::between(220.0, 330.0), spec->atmosphere.temperature_k);
+  atm.finish();
+}
+
+/// Cell size (tunnel only), CFL number, limiter and time integrator.
+void readNumerics(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
+  if (tunnel) {
+    spec->numerics.cell_size_m =
+        fluid.getDouble("cell_size_m", Bounds::between(0.05, spec->tunnel.length_m / 8.0));
+  } else {
+    fluid.ignore({"cell_size_m"});
+  }
+  spec->numerics.cfl = fluid.getDouble("cfl", Bounds::aboveUpTo(0.0, 1.0), spec->numerics.cfl);
+  const std::string limiter =
+      fluid.getEnum("limiter", {"minmod", "van_leer", "monotonized_central"}, "van_leer");
+  spec->numerics.limiter = limiter == "minmod"     ? Limiter::Minmod
+                           : limiter == "van_leer" ? Limiter::VanLeer
+                                                   : Limiter::MonotonizedCentral;
+  const std::string rk = fluid.getEnum("time_integrator", {"ssp_rk2", "ssp_rk3"}, "ssp_rk3");
+  spec->numerics.integrator = rk == "ssp_rk2" ? TimeIntegrator::SspRk2 : TimeIntegrator::SspRk3;
+}
+
+/// `fluid.portal_entry`; Howe's model needs the nose to start where the entry is not yet felt.
+void readPortalEntry(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
+  const std::string entry = fluid.getEnum("portal_entry", {"howe", "none"}, "howe");
+  spec->portal_entry = entry == "none" ? PortalEntryModel::None : PortalEntryModel::Howe;
+  if (tunnel && spec->portal_entry == PortalEntryModel::Howe) {
+    const double lead = PortalEntryGeometry::lead_m(spec->tunnel.area_m2);
+    if (spec->train.nose_start_x_m > -lead) {
+      std::ostringstream os;
+      os << "howe (the default) needs the nose to start at least " << std::fixed
+         << std::setprecision(1) << lead << " m (6 tunnel radii) before the portal, where the 3D "
+         << "entry is first felt; train.nose_start_x_m is " << spec->train.nose_start_x_m
+         << ": start the nose further out or set fluid.portal_entry: none";
+      fluid.fail("portal_entry", os.str());
+    }
+  }
+}
+
+void readWallFriction(const ConfigNode& wf, FluidSpec* spec) {
+  const std::string unsteady = wf.getEnum("unsteady", {"vardy_brown", "none"}, "vardy_brown");
+  spec->wall_friction.unsteady =
+      unsteady == "none" ? UnsteadyFrictionModel::None : UnsteadyFrictionModel::VardyBrown;
+  spec->wall_friction.reynolds_number =
+      wf.getDouble("reynolds_number", Bounds::between(1e4, 1e9), 0.0);
+  wf.finish();
+}
+
 }  // namespace
 
 FluidCase readFluidCase(const railcosim::config::CaseDocument& doc) {
@@ -218,13 +281,7 @@ FluidCase readFluidCase(const railcosim::config::CaseDocument& doc) {
   FluidSpec& spec = fc.spec;
   const ConfigNode fluid = root.child("fluid");
   spec.train = readTrain(root, shared.train);
-  const std::string model = fluid.getEnum("model", {"tunnel1d", "open_air", "openfoam"});
-  if (model == "openfoam") {
-    fluid.fail("model",
-               "'openfoam' is the model of openfoam_fluid_node, not of fluid_node "
-               "(run_case.sh picks it without launch.fluid; docs/openfoam.md)");
-  }
-  spec.environment = model == "tunnel1d" ? EnvironmentKind::Tunnel1d : EnvironmentKind::OpenAir;
+  spec.environment = readModel(fluid);
   const bool tunnel = spec.environment == EnvironmentKind::Tunnel1d;
   if (tunnel && !shared.tunnel) {
     root.fail("tunnel",
@@ -233,54 +290,16 @@ FluidCase readFluidCase(const railcosim::config::CaseDocument& doc) {
   }
   if (shared.tunnel) spec.tunnel = toTunnel(*shared.tunnel, &spec.portal);
 
-  if (const auto atm = fluid.optionalChild("atmosphere")) {
-    spec.atmosphere.pressure_pa =
-        atm->getDouble("pressure_pa", Bounds::between(5e4, 1.2e5), spec.atmosphere.pressure_pa);
-    spec.atmosphere.temperature_k = atm->getDouble("temperature_k", Bounds::between(220.0, 330.0),
-                                                   spec.atmosphere.temperature_k);
-    atm->finish();
-  }
-  if (tunnel) {
-    spec.numerics.cell_size_m =
-        fluid.getDouble("cell_size_m", Bounds::between(0.05, spec.tunnel.length_m / 8.0));
-  } else {
-    fluid.ignore({"cell_size_m"});
-  }
-  spec.numerics.cfl = fluid.getDouble("cfl", Bounds::aboveUpTo(0.0, 1.0), spec.numerics.cfl);
-  const std::string limiter =
-      fluid.getEnum("limiter", {"minmod", "van_leer", "monotonized_central"}, "van_leer");
-  spec.numerics.limiter = limiter == "minmod"     ? Limiter::Minmod
-                          : limiter == "van_leer" ? Limiter::VanLeer
-                                                  : Limiter::MonotonizedCentral;
-  const std::string rk = fluid.getEnum("time_integrator", {"ssp_rk2", "ssp_rk3"}, "ssp_rk3");
-  spec.numerics.integrator = rk == "ssp_rk2" ? TimeIntegrator::SspRk2 : TimeIntegrator::SspRk3;
-
-  const std::string entry = fluid.getEnum("portal_entry", {"howe", "none"}, "howe");
-  spec.portal_entry = entry == "none" ? PortalEntryModel::None : PortalEntryModel::Howe;
-  if (tunnel && spec.portal_entry == PortalEntryModel::Howe) {
-    const double lead = PortalEntryGeometry::lead_m(spec.tunnel.area_m2);
-    if (spec.train.nose_start_x_m > -lead) {
-      std::ostringstream os;
-      os << "howe (the default) needs the nose to start at least " << std::fixed
-         << std::setprecision(1) << lead << " m (6 tunnel radii) before the portal, where the 3D "
-         << "entry is first felt; train.nose_start_x_m is " << spec.train.nose_start_x_m
-         << ": start the nose further out or set fluid.portal_entry: none";
-      fluid.fail("portal_entry", os.str());
-    }
-  }
-  if (const auto wf = fluid.optionalChild("wall_friction")) {
-    const std::string unsteady = wf->getEnum("unsteady", {"vardy_brown", "none"}, "vardy_brown");
-    spec.wall_friction.unsteady =
-        unsteady == "none" ? UnsteadyFrictionModel::None : UnsteadyFrictionModel::VardyBrown;
-    spec.wall_friction.reynolds_number =
-        wf->getDouble("reynolds_number", Bounds::between(1e4, 1e9), 0.0);
-    wf->finish();
-  }
+  if (const auto atm = fluid.optionalChild("atmosphere")) readAtmosphere(*atm, &spec);
+  readNumerics(fluid, &spec, tunnel);
+  readPortalEntry(fluid, &spec, tunnel);
+  if (const auto wf = fluid.optionalChild("wall_friction")) readWallFriction(*wf, &spec);
   if (tunnel) {
     readAirshafts(fluid, &spec);
   } else if (fluid.has("airshafts")) {
-    fluid.fail("airshafts", "airshafts are side branches of the tunnel; this case has no 'tunnel' "
-                            "section (fluid.model: open_air), so remove fluid.airshafts");
+    fluid.fail("airshafts",
+               "airshafts are side branches of the tunnel; this case has no 'tunnel' "
+               "section (fluid.model: open_air), so remove fluid.airshafts");
   }
   readProbes(fluid, &spec, tunnel);
   readLoads(fluid, &spec);

@@ -261,11 +261,8 @@ void TunnelFlowSolver::trainForcesPerLength(std::size_t i, const Primitive& w, d
   *fTrain = friction + losses;
 }
 
-void TunnelFlowSolver::assembleRhs(const Conserved& q, double t, Conserved& rhs) {
-  const double phiL = q.phiL;
-  const double phiR = q.phiR;
+void TunnelFlowSolver::computeSlopes() {
   const Limiter lim = settings_.numerics.limiter;
-  const bool periodic = settings_.left == BoundaryKind::Periodic;
   auto ghost = [&](BoundaryKind kind, std::size_t inner, std::size_t wrap) {
     Primitive g{rho_[inner], u_[inner], p_[inner]};
     if (kind == BoundaryKind::Wall) g.u = -g.u;
@@ -292,56 +289,53 @@ void TunnelFlowSolver::assembleRhs(const Conserved& q, double t, Conserved& rhs)
     dU_[i] = limitedSlope(lim, u_[i] - um, up - u_[i]);
     dP_[i] = limitedSlope(lim, p_[i] - pm, pp - p_[i]);
   }
-  for (std::size_t f = 1; f < n_; ++f) {
-    flux_[f] = hllcFlux(reconstructedLeftOfFace(f), reconstructedRightOfFace(f), gamma_);
-  }
-  faceOutLeft_ = faceOutRight_ = 0.0;
-  if (periodic) {
-    const Primitive l{rho_[n_ - 1] + 0.5 * dRho_[n_ - 1], u_[n_ - 1] + 0.5 * dU_[n_ - 1],
-                      p_[n_ - 1] + 0.5 * dP_[n_ - 1]};
-    flux_[0] = flux_[n_] = hllcFlux(l, reconstructedRightOfFace(0), gamma_);
-  }
-  // Left end (outward = −x).
-  if (!periodic) {
-    const Primitive in = reconstructedRightOfFace(0);
-    switch (settings_.left) {
-      case BoundaryKind::Wall:
-        flux_[0] = {0.0, wallPressure({in.rho, -in.u, in.p}, gamma_), 0.0};
-        break;
-      case BoundaryKind::Transmissive:
-        flux_[0] = physicalFlux(in, gamma_);
-        break;
-      case BoundaryKind::Portal:
-      case BoundaryKind::Periodic: {
-        // Outward = −x: the train (moving +x) enters through the left portal plane.
-        const double s = faceArea_[0] / settings_.duct_area_m2;
-        const double qTrain = -(1.0 - s) * trainSpeed_;
-        Primitive face = portal_.faceState({in.rho, -in.u, in.p}, phiL, s, qTrain);
-        faceOutLeft_ = s * face.u + qTrain;
-        face.u = -face.u;
-        flux_[0] = physicalFlux(face, gamma_);
-        break;
-      }
-    }
-    const Primitive inR = reconstructedLeftOfFace(n_);
-    switch (settings_.right) {
-      case BoundaryKind::Wall:
-        flux_[n_] = {0.0, wallPressure(inR, gamma_), 0.0};
-        break;
-      case BoundaryKind::Transmissive:
-        flux_[n_] = physicalFlux(inR, gamma_);
-        break;
-      case BoundaryKind::Portal:
-      case BoundaryKind::Periodic: {
-        const double s = faceArea_[n_] / settings_.duct_area_m2;
-        const double qTrain = (1.0 - s) * trainSpeed_;
-        const Primitive face = portal_.faceState(inR, phiR, s, qTrain);
-        faceOutRight_ = s * face.u + qTrain;
-        flux_[n_] = physicalFlux(face, gamma_);
-        break;
-      }
+}
+
+void TunnelFlowSolver::leftEndFlux(double phiL) {
+  const Primitive in = reconstructedRightOfFace(0);
+  switch (settings_.left) {
+    case BoundaryKind::Wall:
+      flux_[0] = {0.0, wallPressure({in.rho, -in.u, in.p}, gamma_), 0.0};
+      break;
+    case BoundaryKind::Transmissive:
+      flux_[0] = physicalFlux(in, gamma_);
+      break;
+    case BoundaryKind::Portal:
+    case BoundaryKind::Periodic: {
+      // Outward = −x: the train (moving +x) enters through the left portal plane.
+      const double s = faceArea_[0] / settings_.duct_area_m2;
+      const double qTrain = -(1.0 - s) * trainSpeed_;
+      Primitive face = portal_.faceState({in.rho, -in.u, in.p}, phiL, s, qTrain);
+      faceOutLeft_ = s * face.u + qTrain;
+      face.u = -face.u;
+      flux_[0] = physicalFlux(face, gamma_);
+      break;
     }
   }
+}
+
+void TunnelFlowSolver::rightEndFlux(double phiR) {
+  const Primitive inR = reconstructedLeftOfFace(n_);
+  switch (settings_.right) {
+    case BoundaryKind::Wall:
+      flux_[n_] = {0.0, wallPressure(inR, gamma_), 0.0};
+      break;
+    case BoundaryKind::Transmissive:
+      flux_[n_] = physicalFlux(inR, gamma_);
+      break;
+    case BoundaryKind::Portal:
+    case BoundaryKind::Periodic: {
+      const double s = faceArea_[n_] / settings_.duct_area_m2;
+      const double qTrain = (1.0 - s) * trainSpeed_;
+      const Primitive face = portal_.faceState(inR, phiR, s, qTrain);
+      faceOutRight_ = s * face.u + qTrain;
+      flux_[n_] = physicalFlux(face, gamma_);
+      break;
+    }
+  }
+}
+
+void TunnelFlowSolver::cellResiduals(Conserved& rhs) const {
   const double invDx = 1.0 / dx_;
   for (std::size_t i = 0; i < n_; ++i) {
     const double al = faceArea_[i];
@@ -358,6 +352,26 @@ void TunnelFlowSolver::assembleRhs(const Conserved& q, double t, Conserved& rhs)
     rhs.e[i] =
         -(ar * fr.energy - al * fl.energy) * invDx - w.p * cellAreaRate_[i] + fTrain * trainSpeed_;
   }
+}
+
+void TunnelFlowSolver::assembleRhs(const Conserved& q, double t, Conserved& rhs) {
+  const double phiL = q.phiL;
+  const double phiR = q.phiR;
+  const bool periodic = settings_.left == BoundaryKind::Periodic;
+  computeSlopes();
+  for (std::size_t f = 1; f < n_; ++f) {
+    flux_[f] = hllcFlux(reconstructedLeftOfFace(f), reconstructedRightOfFace(f), gamma_);
+  }
+  faceOutLeft_ = faceOutRight_ = 0.0;
+  if (periodic) {
+    const Primitive l{rho_[n_ - 1] + 0.5 * dRho_[n_ - 1], u_[n_ - 1] + 0.5 * dU_[n_ - 1],
+                      p_[n_ - 1] + 0.5 * dP_[n_ - 1]};
+    flux_[0] = flux_[n_] = hllcFlux(l, reconstructedRightOfFace(0), gamma_);
+  } else {
+    leftEndFlux(phiL);  // outward = −x
+    rightEndFlux(phiR);
+  }
+  cellResiduals(rhs);
   for (std::size_t k = 0; k < shafts_.size(); ++k) {
     const Airshaft& a = shafts_[k];
     const double v = a.velocity(a.junctionMean(p_), a.junctionMean(rho_),

@@ -133,6 +133,12 @@ class TunnelFlowSolver {
                          const std::vector<double>& e, double t);
   double maxSignalSpeed() const;
   void assembleRhs(const Conserved& q, double t, Conserved& rhs);
+  // Steps of assembleRhs: limited slopes of the primitives, the end faces' fluxes, the cells'
+  // flux balance with the train and wall forces.
+  void computeSlopes();
+  void leftEndFlux(double phiL);
+  void rightEndFlux(double phiR);
+  void cellResiduals(Conserved& rhs) const;
   void recordShaftWaves();
   void substep(double h);
   void beginUnsteadyFriction();

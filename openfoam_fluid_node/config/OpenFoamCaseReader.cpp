@@ -87,9 +87,8 @@ void readProbes(const ConfigNode& fluid, OpenFoamCase* c) {
   probes->finish();
 }
 
-/// The geometry checks of the generator: each names the key to change.
-void checkMeshable(const ConfigNode& of, const railcosim::config::SharedCase& shared,
-                   OpenFoamCase* c) {
+/// The component mesh around a car: overset margin, ground clearance, room under the roof.
+void checkCarMesh(const ConfigNode& of, const OpenFoamCase* c) {
   const double h = std::max(c->cell_size_m, c->car_cell_size_m);
   if (c->overset_margin_m < 3.0 * c->car_cell_size_m) {
     of.fail("overset_margin_m", metres(c->overset_margin_m) +
@@ -115,6 +114,10 @@ void checkMeshable(const ConfigNode& of, const railcosim::config::SharedCase& sh
                                 std::to_string(c->blockage) +
                                 ") and 2 background cells must stay under the roof");
   }
+}
+
+/// Car bodies in their slots, the gaps between them taken half from each neighbour.
+void placeCarBodies(const ConfigNode& of, OpenFoamCase* c) {
   const std::size_t n = c->cars.size();
   if (n > 1 && c->car_gap_m < 2.0 * c->overset_margin_m + 2.0 * c->cell_size_m) {
     of.fail("car_gap_m",
@@ -133,6 +136,11 @@ void checkMeshable(const ConfigNode& of, const railcosim::config::SharedCase& sh
                                "once the gaps are taken from it");
     }
   }
+}
+
+/// The train's meshes stay inside the domain for the whole run, the open air above the roof.
+void checkDomain(const ConfigNode& of, const railcosim::config::SharedCase& shared,
+                 const OpenFoamCase* c) {
   const double tail0 = c->cars.back().body_rear_x_m - c->overset_margin_m;
   const double noseEnd =
       c->cars.front().body_front_x_m + c->overset_margin_m + c->speed_m_s * shared.run.t_end_s;
@@ -152,6 +160,10 @@ void checkMeshable(const ConfigNode& of, const railcosim::config::SharedCase& sh
                                      metres(c->tunnel_height_m) +
                                      ") by 2 background cells at least");
   }
+}
+
+/// Background and car cell counts, at most kMaxCells together.
+void countCells(const ConfigNode& of, OpenFoamCase* c) {
   const double lx = c->tunnel_length_m + 2.0 * c->open_air_length_m;
   c->background_cells =
       cellsAlong(lx, c->cell_size_m) * cellsAlong(c->tunnel_height_m, c->cell_size_m);
@@ -173,6 +185,15 @@ void checkMeshable(const ConfigNode& of, const railcosim::config::SharedCase& sh
                                " cells; allowed: at most " + std::to_string(kMaxCells) +
                                " for a 2D case");
   }
+}
+
+/// The geometry checks of the generator: each names the key to change.
+void checkMeshable(const ConfigNode& of, const railcosim::config::SharedCase& shared,
+                   OpenFoamCase* c) {
+  checkCarMesh(of, c);
+  placeCarBodies(of, c);
+  checkDomain(of, shared, c);
+  countCells(of, c);
 }
 
 }  // namespace

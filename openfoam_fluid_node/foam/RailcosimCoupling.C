@@ -127,6 +127,84 @@ void abandonBridgeAtExit()
     }
 }
 
+// One command of the coupler as every rank sees it (scattered from rank 0).
+struct CommandMessage
+{
+    Foam::label kind = kAbort;
+    bool restoreFirst = false;
+    Foam::scalar t_s = 0;
+    Foam::scalar dt_s = 0;
+    Foam::label step = 0;
+    Foam::label iteration = 0;
+    Foam::string reason;
+};
+
+// Collective: rank 0 waits for the bridge's next command (an error is an Abort), every rank
+// gets it. Rank 0 takes the kinematics of an Advance, Finish or Abort into `kinematics`.
+CommandMessage receiveCommand
+(
+    railcosim::openfoam::CouplingBridge* bridge,
+    Foam::List<Foam::scalar>& kinematics
+)
+{
+    using Foam::Pstream;
+    CommandMessage m;
+    Foam::label restoreFirst = 0;
+    if (Pstream::master())
+    {
+        ::railcosim::openfoam::BridgeCommand c;
+        try
+        {
+            c = bridge->next();
+        }
+        catch (const std::exception& e)
+        {
+            c.kind = ::railcosim::openfoam::BridgeCommand::Kind::Abort;
+            c.reason = e.what();
+        }
+        typedef ::railcosim::openfoam::BridgeCommand::Kind Kind;
+        m.kind = c.kind == Kind::Advance ? kAdvance
+               : c.kind == Kind::Finish ? kFinish
+               : c.kind == Kind::Checkpoint ? kCheckpoint
+               : c.kind == Kind::Prune ? kPrune : kAbort;
+        restoreFirst = c.restoreFirst ? 1 : 0;
+        m.t_s = c.t_s;
+        m.dt_s = c.dt_s;
+        m.step = c.step;
+        m.iteration = c.iteration;
+        m.reason = c.reason;
+        if (m.kind != kCheckpoint && m.kind != kPrune)
+        {
+            kinematics = Foam::List<Foam::scalar>(c.kinematics.begin(), c.kinematics.end());
+        }
+    }
+    Pstream::scatter(m.kind);
+    Pstream::scatter(restoreFirst);
+    Pstream::scatter(m.t_s);
+    Pstream::scatter(m.dt_s);
+    Pstream::scatter(m.step);
+    Pstream::scatter(m.iteration);
+    Pstream::scatter(m.reason);
+    m.restoreFirst = restoreFirst != 0;
+    return m;
+}
+
+// Collective: the digest of the start time folder as it is on disk, gathered to rank 0.
+RankDigests digestStartFolder(const Foam::Time& time)
+{
+    std::string error;
+    ::railcosim::openfoam::FolderDigest digest;
+    try
+    {
+        digest = ::railcosim::openfoam::FolderDigest::of(time.timePath(), false);
+    }
+    catch (const std::exception& e)
+    {
+        error = e.what();
+    }
+    return gatherDigests(error, digest);
+}
+
 } // namespace
 
 Foam::functionObjects::RailcosimCoupling::RailcosimCoupling
@@ -257,66 +335,15 @@ void Foam::functionObjects::RailcosimCoupling::nextCommand()
 {
     for (;;)
     {
-        label kind = kAbort;
-        label restoreFirst = 0;
-        scalar t_s = 0;
-        scalar dt_s = 0;
-        label step = 0;
-        label iteration = 0;
-        string reason;
-        if (Pstream::master())
+        const CommandMessage c = receiveCommand(bridge_.get(), kinematics_);
+        if (c.kind == kCheckpoint || c.kind == kPrune)
         {
-            ::railcosim::openfoam::BridgeCommand c;
-            try
-            {
-                c = bridge_->next();
-            }
-            catch (const std::exception& e)
-            {
-                c.kind = ::railcosim::openfoam::BridgeCommand::Kind::Abort;
-                c.reason = e.what();
-            }
-            typedef ::railcosim::openfoam::BridgeCommand::Kind Kind;
-            kind = c.kind == Kind::Advance ? kAdvance
-                 : c.kind == Kind::Finish ? kFinish
-                 : c.kind == Kind::Checkpoint ? kCheckpoint
-                 : c.kind == Kind::Prune ? kPrune : kAbort;
-            restoreFirst = c.restoreFirst ? 1 : 0;
-            t_s = c.t_s;
-            dt_s = c.dt_s;
-            step = c.step;
-            iteration = c.iteration;
-            reason = c.reason;
-            if (kind != kCheckpoint && kind != kPrune)
-            {
-                kinematics_ = List<scalar>(c.kinematics.begin(), c.kinematics.end());
-            }
-        }
-        Pstream::scatter(kind);
-        Pstream::scatter(restoreFirst);
-        Pstream::scatter(t_s);
-        Pstream::scatter(dt_s);
-        Pstream::scatter(step);
-        Pstream::scatter(iteration);
-        Pstream::scatter(reason);
-        if (kind == kCheckpoint || kind == kPrune)
-        {
-            ::railcosim::openfoam::TimeFolderCheckpoint result;
-            if (kind == kCheckpoint)
-            {
-                result = writeCheckpoint();
-            }
-            else
-            {
-                pruneCheckpoints(step);
-                result.ok = true;
-            }
-            if (Pstream::master()) bridge_->answerCheckpoint(result);
+            answerCheckpointCommand(c.kind == kCheckpoint, c.step);
             continue;
         }
         // (Advance, Finish, Abort) the applied kinematics of the command.
         Pstream::scatter(kinematics_);
-        if (kind == kAdvance && pruneAfter_ >= 0)
+        if (c.kind == kAdvance && pruneAfter_ >= 0)
         {
             // The first step after a restart: every node restored the checkpoint and the
             // coupler dropped its later ones, so their time folders go now (not before: a
@@ -324,62 +351,103 @@ void Foam::functionObjects::RailcosimCoupling::nextCommand()
             pruneCheckpoints(0, pruneAfter_);
             pruneAfter_ = -1;
         }
-        if (kind == kAdvance && Pstream::master() && !file_.valid())
+        if (c.kind == kAdvance && Pstream::master() && !file_.valid())
         {
             openResultFiles();
         }
-
-        Time& runTime = const_cast<Time&>(time_);
-        if (kind == kFinish)
+        if (c.kind == kFinish)
         {
-            Info<< "railcosimCoupling: FINISH from the coupler at t = " << runTime.value() << endl;
-            finished_ = true;
-            if (checkpointIndex_ == runTime.timeIndex())
-            {
-                // This time folder is a checkpoint's (exact, binary, with its digest): writing it
-                // again in the case's format would break it (a finished run can be extended).
-                runTime.stopAt(Time::stopAtControls::saNoWriteNow);
-                runTime.setEndTime(runTime.value());
-            }
-            else
-            {
-                runTime.writeAndEnd();
-            }
+            finishRun();
             return;
         }
-        if (kind == kAbort)
+        if (c.kind == kAbort)
         {
-            // End the protocol thread before the process exits (exit() tears down Fast DDS's static
-            // factory under a live participant otherwise), then every rank with exit code 3.
-            if (Pstream::master())
-            {
-                bridgeAtExit = nullptr;
-                bridge_.reset();
-                std::cerr << "openfoam_fluid_node: run aborted: " << reason << std::endl;
-            }
-            Pstream::exit(3);
+            abortRun(c.reason);
         }
-        if (restoreFirst)
-        {
-            checkpoint_.restore();
-        }
-        else
-        {
-            checkpoint_.save();
-        }
-        // The coupler's clock and ours must agree at the step start (1e-9 of a step).
-        if (mag(runTime.value() - t_s) > 1e-9*dt_s)
-        {
-            FatalErrorInFunction << "railcosimCoupling: step " << step << " starts at t = " << t_s
-                << " s, the OpenFOAM run is at " << runTime.value() << " s (startTime must be 0, "
-                << "or a checkpoint's time folder on a restart)" << exit(FatalError);
-        }
-        runTime.setDeltaT(dt_s, false);
-        dt_ = dt_s;
-        step_ = step;
-        iteration_ = iteration;
+        beginStep(c.restoreFirst, c.t_s, c.dt_s, c.step, c.iteration);
         return;
     }
+}
+
+void Foam::functionObjects::RailcosimCoupling::answerCheckpointCommand
+(
+    bool write,
+    label step
+)
+{
+    ::railcosim::openfoam::TimeFolderCheckpoint result;
+    if (write)
+    {
+        result = writeCheckpoint();
+    }
+    else
+    {
+        pruneCheckpoints(step);
+        result.ok = true;
+    }
+    if (Pstream::master()) bridge_->answerCheckpoint(result);
+}
+
+void Foam::functionObjects::RailcosimCoupling::finishRun()
+{
+    Time& runTime = const_cast<Time&>(time_);
+    Info<< "railcosimCoupling: FINISH from the coupler at t = " << runTime.value() << endl;
+    finished_ = true;
+    if (checkpointIndex_ == runTime.timeIndex())
+    {
+        // This time folder is a checkpoint's (exact, binary, with its digest): writing it
+        // again in the case's format would break it (a finished run can be extended).
+        runTime.stopAt(Time::stopAtControls::saNoWriteNow);
+        runTime.setEndTime(runTime.value());
+    }
+    else
+    {
+        runTime.writeAndEnd();
+    }
+}
+
+void Foam::functionObjects::RailcosimCoupling::abortRun(const string& reason)
+{
+    // End the protocol thread before the process exits (exit() tears down Fast DDS's static
+    // factory under a live participant otherwise), then every rank with exit code 3.
+    if (Pstream::master())
+    {
+        bridgeAtExit = nullptr;
+        bridge_.reset();
+        std::cerr << "openfoam_fluid_node: run aborted: " << reason << std::endl;
+    }
+    Pstream::exit(3);
+}
+
+void Foam::functionObjects::RailcosimCoupling::beginStep
+(
+    bool restoreFirst,
+    scalar t_s,
+    scalar dt_s,
+    label step,
+    label iteration
+)
+{
+    Time& runTime = const_cast<Time&>(time_);
+    if (restoreFirst)
+    {
+        checkpoint_.restore();
+    }
+    else
+    {
+        checkpoint_.save();
+    }
+    // The coupler's clock and ours must agree at the step start (1e-9 of a step).
+    if (mag(runTime.value() - t_s) > 1e-9*dt_s)
+    {
+        FatalErrorInFunction << "railcosimCoupling: step " << step << " starts at t = " << t_s
+            << " s, the OpenFOAM run is at " << runTime.value() << " s (startTime must be 0, "
+            << "or a checkpoint's time folder on a restart)" << exit(FatalError);
+    }
+    runTime.setDeltaT(dt_s, false);
+    dt_ = dt_s;
+    step_ = step;
+    iteration_ = iteration;
 }
 
 void Foam::functionObjects::RailcosimCoupling::openResultFiles()
@@ -642,42 +710,15 @@ Foam::functionObjects::RailcosimCoupling::restoreAtStart()
             << Pstream::nProcs() << " MPI ranks (a partial checkpoint)" << exit(FatalError, 2);
     }
     // The digest first, of the folder as it is on disk (nothing is written into it here).
-    std::string error;
-    ::railcosim::openfoam::FolderDigest digest;
-    try
-    {
-        digest = ::railcosim::openfoam::FolderDigest::of(time_.timePath(), false);
-    }
-    catch (const std::exception& e)
-    {
-        error = e.what();
-    }
-    const RankDigests gathered = gatherDigests(error, digest);
-    IFstream is(file, IOstream::BINARY);
-    const StateHeader h = readHeader(is);
-    if (!h.valid || h.ranks != Pstream::nProcs())
-    {
-        FatalIOErrorInFunction(is) << "railcosimCoupling: " << file
-            << " is not a checkpoint state of this node for " << Pstream::nProcs()
-            << " MPI ranks" << exit(FatalIOError, 2);
-    }
-    is >> probeCells_;
-    if (probeCells_.size() != probeNames_.size())
-    {
-        FatalIOErrorInFunction(is) << "railcosimCoupling: " << file << " has "
-            << probeCells_.size() << " probes, the function object " << probeNames_.size()
-            << exit(FatalIOError, 2);
-    }
-    checkpoint_.read(is);
-    // Fields (all old-time levels), overset cell types and the exact time of the checkpoint.
-    checkpoint_.restore(true);
+    const RankDigests gathered = digestStartFolder(time_);
+    const label step = readCheckpointState(file);
     // Checkpoints of a later part of the first run are abandoned, but only once the restart
     // is confirmed: pruned at the first Advance command (nextCommand).
-    pruneAfter_ = h.step;
+    pruneAfter_ = step;
     restarted_ = true;
     // Every rank's state must be of the same step (a folder mixed from two checkpoints is not).
-    const label firstStep = returnReduce(h.step, minOp<label>());
-    const label lastStep = returnReduce(h.step, maxOp<label>());
+    const label firstStep = returnReduce(step, minOp<label>());
+    const label lastStep = returnReduce(step, maxOp<label>());
     start.timeName = time_.timeName();
     start.time_s = time_.value();
     start.ranks = Pstream::nProcs();
@@ -700,13 +741,36 @@ Foam::functionObjects::RailcosimCoupling::restoreAtStart()
         }
         start.digest = gathered.all.digest;
         start.bytes = gathered.all.bytes;
-        Info<< "railcosimCoupling: restored the checkpoint of step " << h.step
+        Info<< "railcosimCoupling: restored the checkpoint of step " << step
             << " from time folder " << start.timeName.c_str() << " (t = "
             << std::to_string(start.time_s).c_str() << " s, " << scalar(start.bytes)
             << " bytes) in "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s (after the solver read it)" << endl;
     }
-    step_ = h.step;
+    step_ = step;
     return start;
+}
+
+Foam::label Foam::functionObjects::RailcosimCoupling::readCheckpointState(const fileName& file)
+{
+    IFstream is(file, IOstream::BINARY);
+    const StateHeader h = readHeader(is);
+    if (!h.valid || h.ranks != Pstream::nProcs())
+    {
+        FatalIOErrorInFunction(is) << "railcosimCoupling: " << file
+            << " is not a checkpoint state of this node for " << Pstream::nProcs()
+            << " MPI ranks" << exit(FatalIOError, 2);
+    }
+    is >> probeCells_;
+    if (probeCells_.size() != probeNames_.size())
+    {
+        FatalIOErrorInFunction(is) << "railcosimCoupling: " << file << " has "
+            << probeCells_.size() << " probes, the function object " << probeNames_.size()
+            << exit(FatalIOError, 2);
+    }
+    checkpoint_.read(is);
+    // Fields (all old-time levels), overset cell types and the exact time of the checkpoint.
+    checkpoint_.restore(true);
+    return h.step;
 }

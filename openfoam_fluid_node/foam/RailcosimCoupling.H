@@ -70,6 +70,14 @@ private:
     //- Rank 0 waits for the next command; all ranks apply it (Checkpoint and Prune are
     //  answered here, and the next command is waited for).
     void nextCommand();
+    //- Collective: a Checkpoint (write) or Prune command, answered on rank 0.
+    void answerCheckpointCommand(bool write, label step);
+    //- The Finish command: write (unless this time is a checkpoint's) and end the run.
+    void finishRun();
+    //- The Abort command: end the protocol thread, then every rank with exit code 3.
+    void abortRun(const string& reason);
+    //- An Advance command: save or restore the step start, check the clock, take dt.
+    void beginStep(bool restoreFirst, scalar t_s, scalar dt_s, label step, label iteration);
     //- Collective: writes the checkpoint time folder of the current (accepted) time.
     ::railcosim::openfoam::TimeFolderCheckpoint writeCheckpoint();
     //- Collective: deletes the checkpoint time folders of steps before keepFrom (after
@@ -83,6 +91,9 @@ private:
     void openResultFiles();
     //- Collective: if the run starts from a checkpoint time folder, restores its state.
     ::railcosim::openfoam::TimeFolderCheckpoint restoreAtStart();
+    //- Reads this rank's checkpoint state file (probe cells, step state) and restores it;
+    //  returns its step.
+    label readCheckpointState(const fileName& file);
 
     RailcosimLoads loads_;
     railcosim::StepCheckpoint checkpoint_;
