@@ -93,17 +93,7 @@ if [ "$discovery" = server ]; then
 fi
 
 check_out="$("$bin_dir/coupler_node" "$case_file" --check "${sets[@]}")" || exit 2
-field() { echo "$check_out" | sed -n "s/^$1=//p"; }
-roles="$(field roles)"
-[ -n "$fluid_cmd" ] || fluid_cmd="$(field fluid_command)"
-[ -n "$fluid_cmd" ] || fluid_cmd="fluid_node"
-[ -n "$dynamics_cmd" ] || dynamics_cmd="$(field dynamics_command)"
-[ -n "$dynamics_cmd" ] || dynamics_cmd="dynamics_node"
-dynamics_full="$(resolve "$dynamics_cmd")" || die "dynamics command '$dynamics_cmd' not found (in $bin_dir or on PATH)"
-fluid_full=""
-if [[ "$roles" == *fluid* ]]; then
-  fluid_full="$(resolve "$fluid_cmd")" || die "fluid command '$fluid_cmd' not found (in $bin_dir or on PATH)"
-fi
+options_resolve_nodes "$check_out"
 
 run_id="d$(date +%H%M%S)-$$-$RANDOM"
 [ -n "$output" ] || output="$repo/results/$(basename "${case_file%.*}")-$run_id"

@@ -95,3 +95,27 @@ resolve() {
     return 1
   fi
 }
+
+# Picks the node commands from the coupler's --check output ($1: lines KEY=VALUE) and resolves
+# them: the command given with --fluid/--dynamics, else the case's launch.fluid /
+# launch.dynamics, else — only with $2 = fluid-default — the fluid node that the case's
+# fluid.model names, else fluid_node / dynamics_node. Sets roles, fluid_cmd, dynamics_cmd,
+# dynamics_full and (when the case has a fluid role) fluid_full; ends the script when one is
+# not found.
+options_resolve_nodes() {
+  local check_out="$1" fluid_default="${2:-}"
+  field() { echo "$check_out" | sed -n "s/^$1=//p"; }
+  roles="$(field roles)"
+  [ -n "$fluid_cmd" ] || fluid_cmd="$(field fluid_command)"
+  if [ "$fluid_default" = fluid-default ]; then
+    [ -n "$fluid_cmd" ] || fluid_cmd="$(field fluid_default)"
+  fi
+  [ -n "$fluid_cmd" ] || fluid_cmd="fluid_node"
+  [ -n "$dynamics_cmd" ] || dynamics_cmd="$(field dynamics_command)"
+  [ -n "$dynamics_cmd" ] || dynamics_cmd="dynamics_node"
+  dynamics_full="$(resolve "$dynamics_cmd")" || die "dynamics command '$dynamics_cmd' not found (in $bin_dir or on PATH)"
+  fluid_full=""
+  if [[ "$roles" == *fluid* ]]; then
+    fluid_full="$(resolve "$fluid_cmd")" || die "fluid command '$fluid_cmd' not found (in $bin_dir or on PATH)"
+  fi
+}
