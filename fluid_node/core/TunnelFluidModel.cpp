@@ -77,6 +77,7 @@ void TunnelFluidModel::setInputs(const core::KinematicsSet& input) {
 void TunnelFluidModel::saveCheckpoint() {
   checkpoint_ = state_;
   if (flow_) flowCheckpoint_ = flow_->state();  // copy-assigns into the kept storage
+  hasFlowAtStepEnd_ = false;
 }
 
 void TunnelFluidModel::restoreCheckpoint() {
@@ -93,9 +94,21 @@ void TunnelFluidModel::advance(const core::StepInfo& step) {
   }
   if (!(step.dt_s > 0.0)) throw std::invalid_argument("fluid model: dt_s must be positive");
   const double tEnd = step.endTime();
-  if (flow_) flow_->advanceTo(tEnd);
+  if (flow_) advanceFlowTo(tEnd);
   state_.time_s = tEnd;
   evaluateLoads(step.dt_s, step.step);
+}
+
+void TunnelFluidModel::advanceFlowTo(double tEnd) {
+  // advance() starts from the checkpoint (a restored or a just saved one), so a kept end state
+  // of the same end time is the flow this advance would compute.
+  if (hasFlowAtStepEnd_ && flowAtStepEnd_->time_s == tEnd) {
+    flow_->setState(*flowAtStepEnd_);
+    return;
+  }
+  flow_->advanceTo(tEnd);
+  flowAtStepEnd_ = flow_->state();  // copy-assigns into the kept storage
+  hasFlowAtStepEnd_ = true;
 }
 
 void TunnelFluidModel::evaluateLoads(double dt, std::uint64_t step) {

@@ -57,7 +57,8 @@ class TunnelFluidModel final : public core::FluidModel {
     AdmittanceLag lagY, lagZ;
   };
   /// Everything but the tunnel flow, whose live state is flow_ (checkpointed in flowCheckpoint_,
-  /// so a step copies the flow state twice: save and restore).
+  /// so a step copies the flow state twice: save and restore; a redo once more, from
+  /// flowAtStepEnd_).
   struct State {
     std::vector<CarState> cars;
     WakeBuffeting::State buffeting;
@@ -67,6 +68,8 @@ class TunnelFluidModel final : public core::FluidModel {
 
   /// Loads at the state time; advances the lags by dt (dt = 0: equilibrium start).
   void evaluateLoads(double dt_s, std::uint64_t step);
+  /// Advances flow_ to tEnd, or takes the kept end state of this step (flowAtStepEnd_).
+  void advanceFlowTo(double tEnd);
   double relativeAirSpeedAt(double x_m) const;
 
   FluidSpec spec_;
@@ -77,6 +80,12 @@ class TunnelFluidModel final : public core::FluidModel {
   State state_;
   State checkpoint_;
   std::optional<TunnelFlowSolver::State> flowCheckpoint_;
+  /// The flow at the end of the current step, kept from its first advance: the tunnel flow
+  /// depends on the nominal train path only, not on the applied kinematics (docs/fluid.md), so
+  /// a redo of the step (a coupling sub-iteration) takes it instead of advancing again — the
+  /// same bits at a copy's cost. Cleared by saveCheckpoint (a new step) and restoreState.
+  std::optional<TunnelFlowSolver::State> flowAtStepEnd_;
+  bool hasFlowAtStepEnd_ = false;
   bool hasCheckpoint_ = false;
   std::vector<double> channels_;
 };
