@@ -10,13 +10,13 @@ add_library(railcosim_core STATIC
   core/StateWriter.cpp
   core/StateReader.cpp
   core/StateFile.cpp)
-target_include_directories(railcosim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_core PUBLIC Eigen3::Eigen)
 railcosim_warnings(railcosim_core)
 
 add_library(railcosim_io STATIC
   io/OpenCsv.cpp)
-target_include_directories(railcosim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_io PUBLIC ${PROJECT_SOURCE_DIR})
 railcosim_warnings(railcosim_io)
 
 add_library(railcosim_config STATIC
@@ -31,7 +31,7 @@ add_library(railcosim_config STATIC
   config/CaseDocument.cpp
   config/CaseOverrides.cpp
   config/CaseFingerprint.cpp)
-target_include_directories(railcosim_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_config PUBLIC yaml-cpp railcosim_core)
 railcosim_warnings(railcosim_config)
 
@@ -44,7 +44,7 @@ add_library(railcosim_dds STATIC
   dds/SecurityFiles.cpp
   dds/MessageConversion.cpp
   dds/SolverNode.cpp)
-target_include_directories(railcosim_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_dds PUBLIC railcosim_core railcosim_idl spdlog::spdlog Threads::Threads)
 # DDS-Security files are checked with OpenSSL before the plugins see them (dds/SecurityFiles).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
@@ -56,7 +56,7 @@ railcosim_warnings(railcosim_dds)
 add_library(railcosim_app STATIC
   app/NodeOptions.cpp
   app/ReportErrors.cpp)
-target_include_directories(railcosim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_app PUBLIC railcosim_dds railcosim_config CLI11::CLI11 spdlog::spdlog)
 railcosim_warnings(railcosim_app)
 

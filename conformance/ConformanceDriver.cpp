@@ -10,8 +10,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "config/CaseDocument.hpp"
-#include "dds/PeerDirectory.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/dds/PeerDirectory.hpp"
 
 namespace railcosim::conformance {
 

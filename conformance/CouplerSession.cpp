@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "dds/TopicNames.hpp"
+#include "common/dds/TopicNames.hpp"
 
 namespace railcosim::conformance {
 

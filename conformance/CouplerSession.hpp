@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "Railcosim.h"
+#include "common/dds/DdsSettings.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/Reader.hpp"
+#include "common/dds/StatusPublisher.hpp"
+#include "common/dds/Writer.hpp"
 #include "conformance/ChildProcess.hpp"
-#include "dds/DdsSettings.hpp"
-#include "dds/Inbox.hpp"
-#include "dds/Participant.hpp"
-#include "dds/Reader.hpp"
-#include "dds/StatusPublisher.hpp"
-#include "dds/Writer.hpp"
 
 namespace railcosim::conformance {
 

@@ -12,9 +12,9 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "common/dds/SecurityFiles.hpp"
 #include "conformance/CheckReport.hpp"
 #include "conformance/ConformanceDriver.hpp"
-#include "dds/SecurityFiles.hpp"
 
 namespace {
 

@@ -10,16 +10,16 @@
 
 #include <spdlog/spdlog.h>
 
-#include "app/NodeOptions.hpp"
-#include "config/CaseDocument.hpp"
-#include "config/CaseFingerprint.hpp"
-#include "config/CaseOverrides.hpp"
-#include "config/ConfigError.hpp"
+#include "common/app/NodeOptions.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseFingerprint.hpp"
+#include "common/config/CaseOverrides.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/dds/DdsError.hpp"
 #include "coupler_node/app/CommandLine.hpp"
 #include "coupler_node/config/CouplerConfigReader.hpp"
 #include "coupler_node/config/WholeCaseCheck.hpp"
 #include "coupler_node/dds/CouplerApp.hpp"
-#include "dds/DdsError.hpp"
 
 namespace {
 
@@ -37,7 +37,7 @@ std::string generatedRunId() {
 }
 
 /// The case file with the --set overrides applied.
-config::CaseDocument effectiveCase(const coupler::CommandLine& cl) {
+config::CaseDocument effectiveCase(const coupler::app::CommandLine& cl) {
   const auto base = config::CaseDocument::fromFile(cl.casePath);
   const std::string text = config::applyOverrides(base.text(), base.sourceName(), cl.overrides);
   return cl.overrides.empty() ? base
@@ -45,9 +45,9 @@ config::CaseDocument effectiveCase(const coupler::CommandLine& cl) {
 }
 
 /// The coupler's settings, named after the case's absolute path.
-coupler::CouplerSettings readSettings(const config::CaseDocument& document,
-                                      const std::string& casePath) {
-  coupler::CouplerSettings settings = coupler::readCouplerSettings(document);
+coupler::core::CouplerSettings readSettings(const config::CaseDocument& document,
+                                            const std::string& casePath) {
+  coupler::core::CouplerSettings settings = coupler::config::readCouplerSettings(document);
   settings.caseName = std::filesystem::absolute(casePath).lexically_normal().string();
   // Nodes resolve the files a case names against this path, sent as CaseDescription.case_name
   // (string<256>): a longer one could not be sent whole.
@@ -61,26 +61,27 @@ coupler::CouplerSettings readSettings(const config::CaseDocument& document,
 }
 
 /// --check: validates the whole case and prints the roles and launch commands it needs.
-int printCheck(const config::CaseDocument& document, const coupler::CouplerSettings& settings,
-               const coupler::CommandLine& cl) {
+int printCheck(const config::CaseDocument& document, const coupler::core::CouplerSettings& settings,
+               const coupler::app::CommandLine& cl) {
   const auto sections =
-      coupler::WholeCaseCheck::run(document, {cl.fluidCommand, cl.dynamicsCommand});
+      coupler::config::WholeCaseCheck::run(document, {cl.fluidCommand, cl.dynamicsCommand});
   std::string checked;
   for (const auto& s : sections) checked += (checked.empty() ? "" : ",") + s;
   std::cout << "roles=" << (settings.needsFluid() ? "fluid,dynamics" : "dynamics") << "\n"
             << "fluid_command=" << settings.fluidCommand << "\n"
-            << "fluid_default=" << coupler::WholeCaseCheck::defaultFluidProgram(document) << "\n"
+            << "fluid_default=" << coupler::config::WholeCaseCheck::defaultFluidProgram(document)
+            << "\n"
             << "dynamics_command=" << settings.dynamicsCommand << "\n"
             << "bodies=" << settings.bodies.size() << "\n"
             << "steps=" << settings.steps() << "\n"
-            << "mode=" << coupler::toString(settings.mode) << "\n"
+            << "mode=" << coupler::core::toString(settings.mode) << "\n"
             << "node_sections_checked=" << checked << "\n";
   return 0;
 }
 
 /// --restart: the results folder continued (it is the output) and a case that differs from the
 /// run's saved case.yaml in `extendable` keys only.
-void checkRestart(coupler::CommandLine& cl, const config::CaseFingerprint& fingerprint,
+void checkRestart(coupler::app::CommandLine& cl, const config::CaseFingerprint& fingerprint,
                   const std::set<std::string>& extendable) {
   if (!cl.output.empty() &&
       std::filesystem::path(cl.output) != std::filesystem::path(cl.restartDir)) {
@@ -109,7 +110,7 @@ void checkRestart(coupler::CommandLine& cl, const config::CaseFingerprint& finge
 
 /// The results folder: --output, else results/<case>-<run id>; a new run refuses a non-empty
 /// one unless --force.
-std::filesystem::path outputFolder(coupler::CommandLine& cl) {
+std::filesystem::path outputFolder(coupler::app::CommandLine& cl) {
   if (cl.output.empty()) {
     cl.output =
         "results/" + std::filesystem::path(cl.casePath).stem().string() + "-" + cl.node.runId;
@@ -124,10 +125,10 @@ std::filesystem::path outputFolder(coupler::CommandLine& cl) {
 }
 
 /// Sets up and runs the coupled run; throws on a setup error.
-int runCoupler(coupler::CommandLine& cl) {
+int runCoupler(coupler::app::CommandLine& cl) {
   app::setupLogging(cl.node.name, cl.node.logLevel);
   const auto document = effectiveCase(cl);
-  coupler::CouplerSettings settings = readSettings(document, cl.casePath);
+  coupler::core::CouplerSettings settings = readSettings(document, cl.casePath);
   if (cl.check) return printCheck(document, settings, cl);
   if (cl.node.runId.empty()) cl.node.runId = generatedRunId();
   if (cl.node.identity.empty()) cl.node.identity = "coupler";
@@ -140,7 +141,7 @@ int runCoupler(coupler::CommandLine& cl) {
   }
   if (!cl.restartDir.empty()) checkRestart(cl, fingerprint, extendable);
   const std::filesystem::path outDir = outputFolder(cl);
-  coupler::CouplerRunOptions options;
+  coupler::dds::CouplerRunOptions options;
   options.dds = ddsSettings;
   options.nodeName = cl.node.name;
   options.outputDir = outDir;
@@ -152,25 +153,25 @@ int runCoupler(coupler::CommandLine& cl) {
   options.checkpointTag = fingerprint.hash(extendable);
   options.restart = !cl.restartDir.empty();
   options.fromStep = cl.fromStep;
-  coupler::CouplerApp coupler(std::move(settings), std::move(options));
+  coupler::dds::CouplerApp coupler(std::move(settings), std::move(options));
   return coupler.run(app::installStopSignals());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  coupler::CommandLine cl;
-  if (const int code = coupler::parseCommandLine(argc, argv, cl); code >= 0) return code;
+  coupler::app::CommandLine cl;
+  if (const int code = coupler::app::parseCommandLine(argc, argv, cl); code >= 0) return code;
   try {
     return runCoupler(cl);
   } catch (const config::ConfigError& e) {
     std::cerr << "coupler_node: error: " << e.what() << "\n";
-    return static_cast<int>(coupler::CouplerExit::ConfigError);
+    return static_cast<int>(coupler::dds::CouplerExit::ConfigError);
   } catch (const dds::DdsError& e) {
     std::cerr << "coupler_node: error: " << e.what() << "\n";
-    return static_cast<int>(coupler::CouplerExit::Aborted);
+    return static_cast<int>(coupler::dds::CouplerExit::Aborted);
   } catch (const std::exception& e) {
     std::cerr << "coupler_node: error: " << e.what() << "\n";
-    return static_cast<int>(coupler::CouplerExit::Aborted);
+    return static_cast<int>(coupler::dds::CouplerExit::Aborted);
   }
 }

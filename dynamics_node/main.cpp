@@ -9,10 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/ReportErrors.hpp"
-#include "app/SolverNodeMain.hpp"
-#include "config/CaseDocument.hpp"
-#include "config/ConfigError.hpp"
+#include "common/app/ReportErrors.hpp"
+#include "common/app/SolverNodeMain.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigError.hpp"
 #include "coupler_node/config/WholeCaseCheck.hpp"
 #include "dynamics_node/app/CriticalSpeedRunner.hpp"
 #include "dynamics_node/app/MakeDynamicsModel.hpp"
@@ -33,7 +33,7 @@ struct Options {
 };
 
 int checkCase(const std::string& path) {
-  using railcosim::coupler::WholeCaseCheck;
+  using railcosim::coupler::config::WholeCaseCheck;
   const auto doc = railcosim::config::CaseDocument::fromFile(path);
   // The whole case, as coupler_node --check reads it (docs/case-format.md); this node's role
   // makes the dynamics section (and every file it names) required.

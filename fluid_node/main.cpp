@@ -7,10 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/ReportErrors.hpp"
-#include "app/SolverNodeMain.hpp"
-#include "config/CaseDocument.hpp"
-#include "config/ConfigError.hpp"
+#include "common/app/ReportErrors.hpp"
+#include "common/app/SolverNodeMain.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigError.hpp"
 #include "coupler_node/config/WholeCaseCheck.hpp"
 #include "fluid_node/app/MakeFluidModel.hpp"
 #include "fluid_node/app/StandaloneRunner.hpp"
@@ -27,7 +27,7 @@ struct Options {
 };
 
 int checkCase(const std::string& path) {
-  using railcosim::coupler::WholeCaseCheck;
+  using railcosim::coupler::config::WholeCaseCheck;
   const auto doc = railcosim::config::CaseDocument::fromFile(path);
   railcosim::fluid::config::readFluidCase(doc);
   // The whole case, as coupler_node --check reads it (docs/case-format.md).

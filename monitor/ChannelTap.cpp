@@ -1,6 +1,6 @@
 #include "monitor/ChannelTap.hpp"
 
-#include "dds/TopicNames.hpp"
+#include "common/dds/TopicNames.hpp"
 #include "monitor/MessageFields.hpp"
 
 namespace railcosim::monitor {

@@ -1,6 +1,6 @@
 #include "monitor/MessageFields.hpp"
 
-#include "dds/PeerDirectory.hpp"
+#include "common/dds/PeerDirectory.hpp"
 
 namespace railcosim::monitor {
 namespace {

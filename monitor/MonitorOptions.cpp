@@ -3,8 +3,8 @@
 #include <cctype>
 #include <cmath>
 
-#include "dds/DdsError.hpp"
-#include "dds/SecurityFiles.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/SecurityFiles.hpp"
 #include "monitor/FieldPath.hpp"
 #include "monitor/TopicTable.hpp"
 #include "monitor/UsageError.hpp"

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "dds/DdsSettings.hpp"
+#include "common/dds/DdsSettings.hpp"
 
 namespace railcosim::monitor {
 

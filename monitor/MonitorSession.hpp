@@ -6,8 +6,8 @@
 #include <memory>
 #include <thread>
 
-#include "dds/Participant.hpp"
-#include "dds/StatusPublisher.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/StatusPublisher.hpp"
 #include "monitor/MonitorOptions.hpp"
 
 namespace railcosim::monitor {

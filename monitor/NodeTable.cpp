@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "dds/PeerDirectory.hpp"
-#include "dds/TopicNames.hpp"
+#include "common/dds/PeerDirectory.hpp"
+#include "common/dds/TopicNames.hpp"
 
 namespace railcosim::monitor {
 

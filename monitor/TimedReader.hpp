@@ -11,10 +11,10 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
-#include "dds/DdsError.hpp"
-#include "dds/MessageTraits.hpp"
-#include "dds/Participant.hpp"
-#include "dds/TopicKind.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/MessageTraits.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/TopicKind.hpp"
 
 namespace railcosim::monitor {
 

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "dds/TopicNames.hpp"
+#include "common/dds/TopicNames.hpp"
 
 namespace railcosim::monitor {
 

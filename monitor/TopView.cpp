@@ -6,9 +6,9 @@
 #include <ctime>
 #include <filesystem>
 
-#include "config/CaseDocument.hpp"
-#include "config/SharedCaseReader.hpp"
-#include "dds/PeerDirectory.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/SharedCaseReader.hpp"
+#include "common/dds/PeerDirectory.hpp"
 
 namespace railcosim::monitor {
 namespace {

@@ -1,7 +1,7 @@
 #include "monitor/TopicTable.hpp"
 
 #include "Railcosim.h"
-#include "dds/TopicNames.hpp"
+#include "common/dds/TopicNames.hpp"
 #include "monitor/ChannelTap.hpp"
 #include "monitor/TypedTap.hpp"
 #include "monitor/UsageError.hpp"

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "dds/Participant.hpp"
-#include "dds/TopicKind.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/TopicKind.hpp"
 #include "monitor/TopicTap.hpp"
 
 namespace railcosim::monitor {

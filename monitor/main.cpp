@@ -10,8 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/NodeOptions.hpp"
-#include "dds/DdsError.hpp"
+#include "common/app/NodeOptions.hpp"
+#include "common/dds/DdsError.hpp"
 #include "monitor/Command.hpp"
 #include "monitor/CommandLimits.hpp"
 #include "monitor/EchoCommand.hpp"

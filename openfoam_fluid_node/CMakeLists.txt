@@ -28,7 +28,7 @@ add_library(railcosim_foam_bridge SHARED
   bridge/RendezvousFluidModel.cpp
   bridge/StepRendezvous.cpp
   bridge/TimeFolderRecords.cpp)
-target_include_directories(railcosim_foam_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bridge)
+target_include_directories(railcosim_foam_bridge PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_foam_bridge PRIVATE railcosim_app railcosim_dds railcosim_config
                                                     railcosim_core)
 set_target_properties(railcosim_foam_bridge PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RAILCOSIM_FOAM_LIBDIR})
@@ -55,8 +55,7 @@ add_custom_target(railcosim_foam_lib ALL DEPENDS ${RAILCOSIM_FOAM_LIB})
 # Where a restarted node's OpenFOAM run starts (openfoam_fluid_node runs it first).
 add_executable(openfoam_restart_point restart/main.cpp restart/RestartPoint.cpp
                                       bridge/TimeFolderRecords.cpp bridge/FolderDigest.cpp)
-target_include_directories(openfoam_restart_point PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/restart
-                                                          ${CMAKE_CURRENT_SOURCE_DIR}/bridge)
+target_include_directories(openfoam_restart_point PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(openfoam_restart_point PRIVATE railcosim_app CLI11::CLI11
                                                      railcosim_dds railcosim_config railcosim_core)
 railcosim_warnings(openfoam_restart_point)

@@ -1,28 +1,10 @@
-# Unit tests (no DDS) and process-level tests (real nodes over DDS), all under ctest.
-
-add_executable(railcosim_unit_tests
-  unit/ConfigNodeTest.cpp
-  unit/CaseDocumentTest.cpp
-  unit/InputLimitsTest.cpp
-  unit/SharedCaseTest.cpp
-  unit/AccelerationTest.cpp
-  unit/PredictorTest.cpp
-  unit/CouplingSchemeTest.cpp
-  unit/CheckedAppendFileTest.cpp
-  unit/RestartStateTest.cpp
-  unit/CheckpointStoreTest.cpp)
-target_include_directories(railcosim_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(railcosim_unit_tests PRIVATE railcosim_coupler_config railcosim_coupler_core
-                                                   railcosim_case_check railcosim_verification
-                                                   GTest::gtest_main)
-target_compile_definitions(railcosim_unit_tests PRIVATE RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-railcosim_warnings(railcosim_unit_tests)
-gtest_discover_tests(railcosim_unit_tests DISCOVERY_TIMEOUT 60)
+# Process-level tests (real nodes over DDS), the forger and the fuzzers, all under ctest.
+# Unit tests live beside their module (common/tests, coupler_node/tests, ...).
 
 add_executable(railcosim_process_tests process/VerificationRunTest.cpp
                                        process/ReaderDirectHandlerTest.cpp
                                        process/ResultsFolderRunTest.cpp)
-target_include_directories(railcosim_process_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_process_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_process_tests PRIVATE railcosim_verification railcosim_dds
                                                       nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(railcosim_process_tests PRIVATE
@@ -37,7 +19,7 @@ gtest_discover_tests(railcosim_process_tests DISCOVERY_TIMEOUT 60
 # The paper's case with the three real nodes in every coupling mode (shortened window).
 if(TARGET dynamics_node AND TARGET fluid_node)
   add_executable(railcosim_paper_case_tests process/PaperCaseRunTest.cpp)
-  target_include_directories(railcosim_paper_case_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(railcosim_paper_case_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(railcosim_paper_case_tests PRIVATE nlohmann_json::nlohmann_json
                                                            GTest::gtest_main)
   target_compile_definitions(railcosim_paper_case_tests PRIVATE
@@ -52,7 +34,7 @@ endif()
 # runs, refused checkpoints.
 if(TARGET dynamics_node AND TARGET fluid_node)
   add_executable(railcosim_restart_tests process/RestartRunTest.cpp)
-  target_include_directories(railcosim_restart_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(railcosim_restart_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(railcosim_restart_tests PRIVATE nlohmann_json::nlohmann_json
                                                         GTest::gtest_main)
   target_compile_definitions(railcosim_restart_tests PRIVATE
@@ -82,9 +64,8 @@ endif()
 add_executable(railcosim_forge forge/forge_main.cpp)
 target_link_libraries(railcosim_forge PRIVATE railcosim_app railcosim_dds)
 railcosim_warnings(railcosim_forge)
-add_executable(railcosim_trust_tests process/TrustRunTest.cpp process/SecureRunTest.cpp
-                                     unit/TrustedSendersTest.cpp)
-target_include_directories(railcosim_trust_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(railcosim_trust_tests process/TrustRunTest.cpp process/SecureRunTest.cpp)
+target_include_directories(railcosim_trust_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_trust_tests PRIVATE railcosim_dds GTest::gtest_main)
 target_compile_definitions(railcosim_trust_tests PRIVATE
   RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAILCOSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <memory>
 
-#include "contact/WheelRailContact.hpp"
-#include "profiles/Rail60E1.hpp"
-#include "profiles/S1002Wheel.hpp"
-#include "track/ChinaBallastlessSpectrum.hpp"
-#include "track/IrregularityGenerator.hpp"
-#include "track/TrackIrregularity.hpp"
+#include "dynamics_node/core/contact/WheelRailContact.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
+#include "dynamics_node/core/track/TrackIrregularity.hpp"
 
 using namespace railcosim::dynamics;
 using namespace railcosim::dynamics::contact;

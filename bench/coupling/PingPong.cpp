@@ -24,8 +24,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "Railcosim.h"
-#include "dds/DdsError.hpp"
-#include "dds/Participant.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/Participant.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 using railcosim::dds::Participant;

@@ -20,7 +20,7 @@
 #include <malloc.h>
 #include <string>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "dynamics_node/app/MakeDynamicsModel.hpp"
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
 

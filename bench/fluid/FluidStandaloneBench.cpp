@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "fluid_node/app/MakeFluidModel.hpp"
 #include "fluid_node/config/FluidCaseReader.hpp"
 
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     }
     // The cost of the 3D portal entry (fluid.portal_entry), same grid, same machine.
     FluidCase plain = base;
-    plain.spec.portal_entry = railcosim::fluid::PortalEntryModel::None;
+    plain.spec.portal_entry = railcosim::fluid::core::PortalEntryModel::None;
     std::vector<double> walls;
     unsigned long long substeps = 0;
     for (int r = 0; r < 3; ++r) walls.push_back(passage(plain, &substeps));

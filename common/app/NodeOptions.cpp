@@ -1,4 +1,4 @@
-#include "app/NodeOptions.hpp"
+#include "common/app/NodeOptions.hpp"
 
 #include <cctype>
 #include <csignal>
@@ -8,9 +8,9 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "config/ConfigError.hpp"
-#include "dds/DdsError.hpp"
-#include "dds/SecurityFiles.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/SecurityFiles.hpp"
 
 namespace railcosim::app {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dds/AnswerThread.hpp"
-#include "dds/DdsSettings.hpp"
+#include "common/dds/AnswerThread.hpp"
+#include "common/dds/DdsSettings.hpp"
 
 namespace railcosim::app {
 
@@ -24,7 +24,7 @@ struct NodeOptions {
   double peerTimeout_s = 2.5;         ///< heartbeat silence after which a peer counts as lost
   std::string answerOn = "listener";  ///< thread that answers a sub-iteration: listener | main
   std::string checkpointDir = "checkpoints";  ///< where checkpoint state files go (restart)
-  std::string security;               ///< DDS-Security folder (make_security.sh); empty = plain
+  std::string security;  ///< DDS-Security folder (make_security.sh); empty = plain
   std::string identity;  ///< identity in that folder; empty = the node's role (set by the main)
 };
 

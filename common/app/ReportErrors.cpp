@@ -1,9 +1,9 @@
-#include "app/ReportErrors.hpp"
+#include "common/app/ReportErrors.hpp"
 
 #include <exception>
 #include <iostream>
 
-#include "config/ConfigError.hpp"
+#include "common/config/ConfigError.hpp"
 
 namespace railcosim::app {
 

@@ -2,9 +2,9 @@
 
 #include <chrono>
 
-#include "app/NodeOptions.hpp"
-#include "app/ReportErrors.hpp"
-#include "dds/SolverNode.hpp"
+#include "common/app/NodeOptions.hpp"
+#include "common/app/ReportErrors.hpp"
+#include "common/dds/SolverNode.hpp"
 
 namespace railcosim::app {
 

@@ -1,4 +1,4 @@
-#include "config/BoundedFile.hpp"
+#include "common/config/BoundedFile.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,8 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "config/ConfigError.hpp"
-#include "config/Excerpt.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/Excerpt.hpp"
 
 namespace railcosim::config {
 namespace {

@@ -1,4 +1,4 @@
-#include "config/Bounds.hpp"
+#include "common/config/Bounds.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,9 +1,9 @@
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 
-#include "config/BoundedFile.hpp"
-#include "config/Excerpt.hpp"
-#include "config/InputLimits.hpp"
-#include "config/YamlStructureCheck.hpp"
+#include "common/config/BoundedFile.hpp"
+#include "common/config/Excerpt.hpp"
+#include "common/config/InputLimits.hpp"
+#include "common/config/YamlStructureCheck.hpp"
 
 #include <filesystem>
 #include <set>
@@ -101,8 +101,8 @@ class ExtendsResolver {
                         ": extends: expected a case file name or a list of them");
     }
     if (files_ + bases.size() > InputLimits::kMaxExtendsFiles) {
-      throw ConfigError(position(file.string(), ext.Mark()) + ": extends: " +
-                        std::to_string(files_ + bases.size()) +
+      throw ConfigError(position(file.string(), ext.Mark()) +
+                        ": extends: " + std::to_string(files_ + bases.size()) +
                         " base files in the chain; allowed: at most " +
                         std::to_string(InputLimits::kMaxExtendsFiles));
     }

@@ -4,7 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "config/ConfigNode.hpp"
+#include "common/config/ConfigNode.hpp"
 
 namespace railcosim::config {
 

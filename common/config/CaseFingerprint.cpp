@@ -1,11 +1,11 @@
-#include "config/CaseFingerprint.hpp"
+#include "common/config/CaseFingerprint.hpp"
 
 #include <cstdio>
 
 #include <yaml-cpp/yaml.h>
 
-#include "config/ConfigError.hpp"
-#include "core/Checksum.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/core/Checksum.hpp"
 
 namespace railcosim::config {
 namespace {

@@ -1,4 +1,4 @@
-#include "config/CaseKey.hpp"
+#include "common/config/CaseKey.hpp"
 
 #include <sstream>
 
@@ -18,7 +18,8 @@ std::string CaseKey::typeText() const {
       return "a string";
     case Kind::Enum:
       os << "one of ";
-      for (std::size_t i = 0; i < allowed.size(); ++i) os << (i ? ", " : "") << '`' << allowed[i] << '`';
+      for (std::size_t i = 0; i < allowed.size(); ++i)
+        os << (i ? ", " : "") << '`' << allowed[i] << '`';
       return os.str();
     case Kind::Section:
       return "a mapping";

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "config/Bounds.hpp"
+#include "common/config/Bounds.hpp"
 
 namespace railcosim::config {
 
@@ -17,18 +17,18 @@ struct CaseKey {
 
   std::string path;  ///< "run.timeouts.startup_s"; list entries as "train.cars[].name"
   Kind kind = Kind::Number;
-  Bounds bounds;                  ///< Number
-  std::int64_t minInt = 0;        ///< Integer; List: fewest entries
-  std::int64_t maxInt = 0;        ///< Integer; List: most entries
+  Bounds bounds;                     ///< Number
+  std::int64_t minInt = 0;           ///< Integer; List: fewest entries
+  std::int64_t maxInt = 0;           ///< Integer; List: most entries
   std::vector<std::string> allowed;  ///< Enum
   bool required = false;
   double defaultNumber = 0.0;
   std::int64_t defaultInt = 0;
   bool defaultBool = false;
   std::string defaultString;  ///< String, Enum
-  std::string defaultNote;    ///< docs text when the default is not a plain value ("mode-dependent")
-  std::string meaning;        ///< one line for the docs
-  std::string usedBy;         ///< nodes that need it (docs), e.g. "fluid, dynamics"
+  std::string defaultNote;  ///< docs text when the default is not a plain value ("mode-dependent")
+  std::string meaning;      ///< one line for the docs
+  std::string usedBy;       ///< nodes that need it (docs), e.g. "fluid, dynamics"
 
   /// "number in (0, 1]", "one of none, implicit", "true or false", ...
   std::string typeText() const;

@@ -1,13 +1,13 @@
-#include "config/CaseOverrides.hpp"
+#include "common/config/CaseOverrides.hpp"
 
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/ConfigError.hpp"
-#include "config/Excerpt.hpp"
-#include "config/YamlStructureCheck.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/Excerpt.hpp"
+#include "common/config/YamlStructureCheck.hpp"
 
 namespace railcosim::config {
 

@@ -1,4 +1,4 @@
-#include "config/CaseSchema.hpp"
+#include "common/config/CaseSchema.hpp"
 
 #include <cctype>
 #include <iterator>

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "config/CaseKey.hpp"
+#include "common/config/CaseKey.hpp"
 
 namespace railcosim::config {
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "config/Excerpt.hpp"
+#include "common/config/Excerpt.hpp"
 
 namespace railcosim::config {
 

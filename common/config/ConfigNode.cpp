@@ -1,12 +1,12 @@
-#include "config/ConfigNode.hpp"
+#include "common/config/ConfigNode.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "config/CaseSchema.hpp"
-#include "config/Excerpt.hpp"
+#include "common/config/CaseSchema.hpp"
+#include "common/config/Excerpt.hpp"
 
 namespace railcosim::config {
 namespace {

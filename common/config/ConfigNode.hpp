@@ -10,9 +10,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "config/Bounds.hpp"
-#include "config/CaseKey.hpp"
-#include "config/ConfigError.hpp"
+#include "common/config/Bounds.hpp"
+#include "common/config/CaseKey.hpp"
+#include "common/config/ConfigError.hpp"
 
 namespace railcosim::config {
 

@@ -1,4 +1,4 @@
-#include "config/Excerpt.hpp"
+#include "common/config/Excerpt.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <string>
 
-#include "config/InputLimits.hpp"
+#include "common/config/InputLimits.hpp"
 
 namespace railcosim::config {
 

@@ -1,11 +1,11 @@
-#include "config/SharedCaseReader.hpp"
+#include "common/config/SharedCaseReader.hpp"
 
 #include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
 
-#include "config/CaseSchema.hpp"
+#include "common/config/CaseSchema.hpp"
 
 namespace railcosim::config {
 namespace {
@@ -141,8 +141,8 @@ CouplingSection readCoupling(const ConfigNode& c, const RunSection& run) {
   s.maxIterations = static_cast<int>(c.integer("max_iterations"));
   s.minIterations = static_cast<int>(c.integer("min_iterations"));
   if (s.minIterations > s.maxIterations) {
-    c.fail("min_iterations", "must not exceed coupling.max_iterations (" +
-                                 std::to_string(s.maxIterations) + ")");
+    c.fail("min_iterations",
+           "must not exceed coupling.max_iterations (" + std::to_string(s.maxIterations) + ")");
   }
   s.kinematics = readTolerance(c, "kinematics_tolerance", tolerance);
   s.loads = readTolerance(c, "loads_tolerance", tolerance);
@@ -222,8 +222,8 @@ double SharedCaseReader::require(const std::optional<double>& value, const Confi
                                  const std::string& key, const std::string& node,
                                  const std::string& why) {
   if (!value) {
-    section.fail(key, "missing required key " + quoted(key) + " (" + node + " needs it: " + why +
-                          ")");
+    section.fail(key,
+                 "missing required key " + quoted(key) + " (" + node + " needs it: " + why + ")");
   }
   return *value;
 }

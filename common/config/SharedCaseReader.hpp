@@ -2,9 +2,9 @@
 
 #include <string>
 
-#include "config/CaseDocument.hpp"
-#include "config/ConfigNode.hpp"
-#include "config/SharedCase.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigNode.hpp"
+#include "common/config/SharedCase.hpp"
 
 namespace railcosim::config {
 

@@ -1,4 +1,4 @@
-#include "config/YamlStructureCheck.hpp"
+#include "common/config/YamlStructureCheck.hpp"
 
 #include <sstream>
 #include <vector>
@@ -6,8 +6,8 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
-#include "config/ConfigError.hpp"
-#include "config/InputLimits.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/InputLimits.hpp"
 
 namespace railcosim::config {
 namespace {
@@ -33,8 +33,9 @@ class Checker : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override { node(m, anchor, ""); }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t) override {
-    fail(m, "YAML alias ('*name'); aliases and anchors are not allowed in a case: write the "
-            "value out where it is used");
+    fail(m,
+         "YAML alias ('*name'); aliases and anchors are not allowed in a case: write the "
+         "value out where it is used");
   }
   void OnScalar(const YAML::Mark& m, const std::string& tag, YAML::anchor_t anchor,
                 const std::string&) override {
@@ -58,8 +59,9 @@ class Checker : public YAML::EventHandler {
   }
   void node(const YAML::Mark& m, YAML::anchor_t anchor, const std::string& tag) {
     if (anchor != YAML::NullAnchor) {
-      fail(m, "YAML anchor ('&name'); aliases and anchors are not allowed in a case: write the "
-              "value out where it is used");
+      fail(m,
+           "YAML anchor ('&name'); aliases and anchors are not allowed in a case: write the "
+           "value out where it is used");
     }
     // yaml-cpp reports "?" for untagged plain nodes and "!" for quoted scalars.
     if (!tag.empty() && tag != "?" && tag != "!") {
@@ -67,10 +69,8 @@ class Checker : public YAML::EventHandler {
                   " is not allowed; a case holds plain values, lists and mappings");
     }
     // Entries of the enclosing mapping (a key and its value are two children).
-    if (!maps_.empty() && maps_.back() &&
-        ++children_.back() > 2 * InputLimits::kMaxMappingKeys) {
-      fail(m, "more than " + std::to_string(InputLimits::kMaxMappingKeys) +
-                  " keys in one mapping");
+    if (!maps_.empty() && maps_.back() && ++children_.back() > 2 * InputLimits::kMaxMappingKeys) {
+      fail(m, "more than " + std::to_string(InputLimits::kMaxMappingKeys) + " keys in one mapping");
     }
     if (++nodes_ > InputLimits::kMaxYamlNodes) {
       fail(m, "more than " + std::to_string(InputLimits::kMaxYamlNodes) +
@@ -80,8 +80,8 @@ class Checker : public YAML::EventHandler {
   void open(const YAML::Mark& m, YAML::anchor_t anchor, const std::string& tag) {
     node(m, anchor, tag);
     if (++depth_ > InputLimits::kMaxNesting) {
-      fail(m, "lists and mappings nested deeper than " +
-                  std::to_string(InputLimits::kMaxNesting) + " levels");
+      fail(m, "lists and mappings nested deeper than " + std::to_string(InputLimits::kMaxNesting) +
+                  " levels");
     }
     children_.push_back(0);
     maps_.push_back(false);

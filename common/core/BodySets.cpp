@@ -1,4 +1,4 @@
-#include "core/BodySets.hpp"
+#include "common/core/BodySets.hpp"
 
 #include <stdexcept>
 

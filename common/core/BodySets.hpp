@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "core/BodyMotion.hpp"
+#include "common/core/BodyMotion.hpp"
 
 namespace railcosim::core {
 

@@ -4,11 +4,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/BodySets.hpp"
-#include "core/ChannelInfo.hpp"
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
-#include "core/StepInfo.hpp"
+#include "common/core/BodySets.hpp"
+#include "common/core/ChannelInfo.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "common/core/StepInfo.hpp"
 
 namespace railcosim::core {
 

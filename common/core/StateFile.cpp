@@ -1,4 +1,4 @@
-#include "core/StateFile.hpp"
+#include "common/core/StateFile.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/CheckpointError.hpp"
+#include "common/core/CheckpointError.hpp"
 
 namespace railcosim::core {
 namespace {

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string_view>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
 
 namespace railcosim::core {
 

@@ -1,11 +1,11 @@
-#include "core/StateReader.hpp"
+#include "common/core/StateReader.hpp"
 
 #include <cstring>
 
-#include "core/CheckpointError.hpp"
-#include "core/Checksum.hpp"
-#include "core/StateRecordType.hpp"
-#include "core/StateWriter.hpp"
+#include "common/core/CheckpointError.hpp"
+#include "common/core/Checksum.hpp"
+#include "common/core/StateRecordType.hpp"
+#include "common/core/StateWriter.hpp"
 
 namespace railcosim::core {
 namespace {

@@ -1,7 +1,7 @@
-#include "core/StateWriter.hpp"
+#include "common/core/StateWriter.hpp"
 
-#include "core/Checksum.hpp"
-#include "core/StateRecordType.hpp"
+#include "common/core/Checksum.hpp"
+#include "common/core/StateRecordType.hpp"
 
 namespace railcosim::core {
 

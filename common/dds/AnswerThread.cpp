@@ -1,4 +1,4 @@
-#include "dds/AnswerThread.hpp"
+#include "common/dds/AnswerThread.hpp"
 
 #include <stdexcept>
 

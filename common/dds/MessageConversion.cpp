@@ -1,8 +1,8 @@
-#include "dds/MessageConversion.hpp"
+#include "common/dds/MessageConversion.hpp"
 
 #include <cmath>
 
-#include "dds/SampleError.hpp"
+#include "common/dds/SampleError.hpp"
 
 namespace railcosim::dds {
 namespace {

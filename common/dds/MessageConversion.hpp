@@ -4,8 +4,8 @@
 #include <string>
 
 #include "Railcosim.h"
-#include "core/BodySets.hpp"
-#include "core/ChannelInfo.hpp"
+#include "common/core/BodySets.hpp"
+#include "common/core/ChannelInfo.hpp"
 
 namespace railcosim::dds {
 

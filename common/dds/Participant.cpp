@@ -1,4 +1,4 @@
-#include "dds/Participant.hpp"
+#include "common/dds/Participant.hpp"
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,8 +8,8 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
-#include "dds/DdsError.hpp"
-#include "dds/SecurityFiles.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/SecurityFiles.hpp"
 
 namespace railcosim::dds {
 

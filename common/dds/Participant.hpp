@@ -14,9 +14,9 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/GuidPrefix_t.hpp>
 
-#include "dds/DdsSettings.hpp"
-#include "dds/MessageTraits.hpp"
-#include "dds/TopicKind.hpp"
+#include "common/dds/DdsSettings.hpp"
+#include "common/dds/MessageTraits.hpp"
+#include "common/dds/TopicKind.hpp"
 
 namespace railcosim::dds {
 

@@ -1,7 +1,7 @@
-#include "dds/PeerDirectory.hpp"
+#include "common/dds/PeerDirectory.hpp"
 
-#include "dds/TopicNames.hpp"
-#include "dds/TrustedSenders.hpp"
+#include "common/dds/TopicNames.hpp"
+#include "common/dds/TrustedSenders.hpp"
 
 namespace railcosim::dds {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "Railcosim.h"
-#include "dds/Inbox.hpp"
-#include "dds/Participant.hpp"
-#include "dds/Reader.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/Reader.hpp"
 
 namespace railcosim::dds {
 

@@ -13,9 +13,9 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
-#include "dds/DdsError.hpp"
-#include "dds/Inbox.hpp"
-#include "dds/Participant.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/Participant.hpp"
 
 namespace railcosim::dds {
 

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "Railcosim.h"
-#include "core/CoupledModel.hpp"
-#include "dds/TopicNames.hpp"
+#include "common/core/CoupledModel.hpp"
+#include "common/dds/TopicNames.hpp"
 
 namespace railcosim::dds {
 

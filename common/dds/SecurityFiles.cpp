@@ -1,4 +1,4 @@
-#include "dds/SecurityFiles.hpp"
+#include "common/dds/SecurityFiles.hpp"
 
 #include <sys/stat.h>
 
@@ -14,7 +14,7 @@
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
 
-#include "dds/DdsError.hpp"
+#include "common/dds/DdsError.hpp"
 
 namespace railcosim::dds {
 namespace {

@@ -1,4 +1,4 @@
-#include "dds/SolverNode.hpp"
+#include "common/dds/SolverNode.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/CheckpointError.hpp"
-#include "core/StateFile.hpp"
-#include "dds/MessageConversion.hpp"
-#include "dds/SampleError.hpp"
-#include "dds/TopicNames.hpp"
+#include "common/core/CheckpointError.hpp"
+#include "common/core/StateFile.hpp"
+#include "common/dds/MessageConversion.hpp"
+#include "common/dds/SampleError.hpp"
+#include "common/dds/TopicNames.hpp"
 
 namespace railcosim::dds {
 

@@ -14,17 +14,17 @@
 #include <vector>
 
 #include "Railcosim.h"
-#include "core/CoupledModel.hpp"
-#include "dds/Inbox.hpp"
-#include "dds/NodeExit.hpp"
-#include "dds/Participant.hpp"
-#include "dds/PeerDirectory.hpp"
-#include "dds/Reader.hpp"
-#include "dds/RoleTraits.hpp"
-#include "dds/SolverNodeOptions.hpp"
-#include "dds/StatusPublisher.hpp"
-#include "dds/TrustedSenders.hpp"
-#include "dds/Writer.hpp"
+#include "common/core/CoupledModel.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/NodeExit.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/PeerDirectory.hpp"
+#include "common/dds/Reader.hpp"
+#include "common/dds/RoleTraits.hpp"
+#include "common/dds/SolverNodeOptions.hpp"
+#include "common/dds/StatusPublisher.hpp"
+#include "common/dds/TrustedSenders.hpp"
+#include "common/dds/Writer.hpp"
 
 namespace railcosim::dds {
 

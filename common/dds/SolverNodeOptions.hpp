@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <string>
 
-#include "dds/AnswerThread.hpp"
-#include "dds/DdsSettings.hpp"
+#include "common/dds/AnswerThread.hpp"
+#include "common/dds/DdsSettings.hpp"
 
 namespace railcosim::dds {
 

@@ -1,10 +1,10 @@
-#include "dds/StatusPublisher.hpp"
+#include "common/dds/StatusPublisher.hpp"
 
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
-#include "dds/TopicNames.hpp"
+#include "common/dds/TopicNames.hpp"
 
 namespace railcosim::dds {
 

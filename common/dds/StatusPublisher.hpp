@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "Railcosim.h"
-#include "dds/Participant.hpp"
-#include "dds/Writer.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/Writer.hpp"
 
 namespace railcosim::dds {
 

@@ -1,4 +1,4 @@
-#include "dds/TrustedSenders.hpp"
+#include "common/dds/TrustedSenders.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -7,8 +7,8 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 
-#include "dds/DdsError.hpp"
-#include "dds/Participant.hpp"
+#include "common/dds/DdsError.hpp"
+#include "common/dds/Participant.hpp"
 
 namespace railcosim::dds {
 

@@ -1,4 +1,4 @@
-#include "io/OpenCsv.hpp"
+#include "common/io/OpenCsv.hpp"
 
 #include <iomanip>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 // that it forgets no one: a silent node stays listed and lost() reports it unless it ended.
 // Participants of this process write to each other over DDS on a random domain (intraprocess
 // delivery); the process tests cover peers in other processes.
-#include "dds/PeerDirectory.hpp"
+#include "common/dds/PeerDirectory.hpp"
 
 #include <chrono>
 #include <memory>
@@ -15,14 +15,14 @@
 
 #include <gtest/gtest.h>
 
-#include "dds/Inbox.hpp"
-#include "dds/MessageConversion.hpp"
-#include "dds/Participant.hpp"
-#include "dds/TopicNames.hpp"
-#include "dds/Writer.hpp"
-#include "support/ProcessRunner.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/MessageConversion.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/TopicNames.hpp"
+#include "common/dds/Writer.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
-namespace railcosim::testing {
+namespace railcosim::dds {
 namespace {
 
 using dds::PeerDirectory;
@@ -32,7 +32,7 @@ using dds::PeerInfo;
 class PeerDirectoryTest : public ::testing::Test {
  protected:
   PeerDirectoryTest() {
-    settings_.domainId = randomDomain();
+    settings_.domainId = testing::randomDomain();
     settings_.runId = "peers" + std::to_string(settings_.domainId);
     a_ = std::make_unique<dds::Participant>(settings_, "peer-a");
     b_ = std::make_unique<dds::Participant>(settings_, "peer-b");
@@ -199,4 +199,4 @@ TEST(PeerDirectoryText, RolesAndStatesHaveTheirMessageNames) {
 }
 
 }  // namespace
-}  // namespace railcosim::testing
+}  // namespace railcosim::dds

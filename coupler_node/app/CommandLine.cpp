@@ -4,10 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "config/CaseSchema.hpp"
+#include "common/config/CaseSchema.hpp"
 #include "coupler_node/dds/CouplerExit.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::app {
 
 int parseCommandLine(int argc, char** argv, CommandLine& out) {
   CLI::App cli{
@@ -37,7 +37,7 @@ int parseCommandLine(int argc, char** argv, CommandLine& out) {
       cli.add_option("--from-step", fromStep,
                      "with --restart: the checkpoint of this accepted step instead of the newest")
           ->check(CLI::Range(std::int64_t{0}, std::int64_t{4294967295}, "STEP 0..4294967295"));
-  app::addNodeOptions(cli, out.node, "coupler", false);
+  railcosim::app::addNodeOptions(cli, out.node, "coupler", false);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,15 +45,15 @@ int parseCommandLine(int argc, char** argv, CommandLine& out) {
   }
 
   if (printSchema) {
-    std::cout << config::CaseSchema::markdown();
+    std::cout << railcosim::config::CaseSchema::markdown();
     return 0;
   }
   if (caseOpt->count() == 0) {
     std::cerr << "coupler_node: error: the case file is required (see --help)\n";
-    return static_cast<int>(CouplerExit::ConfigError);
+    return static_cast<int>(dds::CouplerExit::ConfigError);
   }
   if (fromStepOpt->count() > 0) out.fromStep = static_cast<std::uint32_t>(fromStep);
   return -1;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::app

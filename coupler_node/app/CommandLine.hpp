@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "app/NodeOptions.hpp"
+#include "common/app/NodeOptions.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::app {
 
 /// The command line of coupler_node, parsed once (docs/protocol.md §7, docs/restart.md).
 struct CommandLine {
@@ -21,7 +21,7 @@ struct CommandLine {
   bool noProgress = false;                ///< no live progress line on the terminal
   std::string restartDir;                 ///< --restart RESULTS_DIR; empty: a new run
   std::optional<std::uint32_t> fromStep;  ///< --from-step
-  app::NodeOptions node;
+  railcosim::app::NodeOptions node;
 };
 
 /// Parses argv into `out`. Returns the exit code to use when the process should end now
@@ -29,4 +29,4 @@ struct CommandLine {
 /// no case file: CouplerExit::ConfigError with a message), or -1 to go on.
 int parseCommandLine(int argc, char** argv, CommandLine& out);
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::app

@@ -1,12 +1,12 @@
 #include "coupler_node/config/CouplerConfigReader.hpp"
 
-#include "config/SharedCaseReader.hpp"
+#include "common/config/SharedCaseReader.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::config {
 
-CouplerSettings readCouplerSettings(const config::CaseDocument& document) {
-  const config::SharedCase shared = config::SharedCaseReader::read(document);
-  CouplerSettings s;
+core::CouplerSettings readCouplerSettings(const railcosim::config::CaseDocument& document) {
+  const railcosim::config::SharedCase shared = railcosim::config::SharedCaseReader::read(document);
+  core::CouplerSettings s;
   s.caseName = document.sourceName();
   s.t_end_s = shared.run.t_end_s;
   s.dt_s = shared.run.dt_s;
@@ -20,15 +20,15 @@ CouplerSettings readCouplerSettings(const config::CaseDocument& document) {
                          "missing required key 'coupling' (coupler_node needs it: the section "
                          "says how fluid and dynamics are coupled, at least coupling.mode)");
   }
-  const config::CouplingSection& c = *shared.coupling;
-  s.mode = c.mode == "none"       ? CouplingMode::None
-           : c.mode == "one_way"  ? CouplingMode::OneWay
-           : c.mode == "explicit" ? CouplingMode::Explicit
-                                  : CouplingMode::Implicit;
-  s.scheme = c.scheme == "serial" ? SchemeKind::Serial : SchemeKind::Parallel;
-  s.acceleration.kind = c.acceleration == "constant" ? AccelerationKind::Constant
-                        : c.acceleration == "aitken" ? AccelerationKind::Aitken
-                                                     : AccelerationKind::IqnIls;
+  const railcosim::config::CouplingSection& c = *shared.coupling;
+  s.mode = c.mode == "none"       ? core::CouplingMode::None
+           : c.mode == "one_way"  ? core::CouplingMode::OneWay
+           : c.mode == "explicit" ? core::CouplingMode::Explicit
+                                  : core::CouplingMode::Implicit;
+  s.scheme = c.scheme == "serial" ? core::SchemeKind::Serial : core::SchemeKind::Parallel;
+  s.acceleration.kind = c.acceleration == "constant" ? core::AccelerationKind::Constant
+                        : c.acceleration == "aitken" ? core::AccelerationKind::Aitken
+                                                     : core::AccelerationKind::IqnIls;
   s.acceleration.relaxation = c.relaxation;
   s.acceleration.maxColumns = c.iqnMaxColumns;
   s.acceleration.reuseSteps = c.iqnReuseSteps;
@@ -39,9 +39,9 @@ CouplerSettings readCouplerSettings(const config::CaseDocument& document) {
   s.convergence.kinematics.absolute = c.kinematics.absolute;
   s.convergence.loads.relative = c.loads.relative;
   s.convergence.loads.absolute = c.loads.absolute;
-  s.predictor = c.predictor == "constant" ? PredictorKind::Constant
-                : c.predictor == "linear" ? PredictorKind::Linear
-                                          : PredictorKind::Quadratic;
+  s.predictor = c.predictor == "constant" ? core::PredictorKind::Constant
+                : c.predictor == "linear" ? core::PredictorKind::Linear
+                                          : core::PredictorKind::Quadratic;
   s.divergence.growthFactor = c.divergenceGrowthFactor;
   s.divergence.growthIterations = c.divergenceGrowthIterations;
   s.checkpoint.everySteps = c.checkpointEverySteps;
@@ -53,4 +53,4 @@ CouplerSettings readCouplerSettings(const config::CaseDocument& document) {
   return s;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::config

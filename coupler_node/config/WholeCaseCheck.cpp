@@ -4,17 +4,17 @@
 #include <filesystem>
 #include <functional>
 
-#include "config/ConfigError.hpp"
-#include "config/SettingsError.hpp"
-#include "config/SettingsReader.hpp"
-#include "config/SharedCaseReader.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/SharedCaseReader.hpp"
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
 #include "examples/verification/VerificationConfigReader.hpp"
 #include "fluid_node/config/FluidCaseReader.hpp"
-#include "model/ModelFactory.hpp"
 #include "openfoam_fluid_node/config/OpenFoamCaseReader.hpp"
+#include "simple_dynamics_node/config/SettingsError.hpp"
+#include "simple_dynamics_node/config/SettingsReader.hpp"
+#include "simple_dynamics_node/model/ModelFactory.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::config {
 namespace {
 
 /// "build/bin/dynamics_node --answer-on main" -> "dynamics_node"
@@ -25,14 +25,14 @@ std::string program(const std::string& command) {
 
 }  // namespace
 
-std::string WholeCaseCheck::defaultFluidProgram(const config::CaseDocument& document) {
+std::string WholeCaseCheck::defaultFluidProgram(const railcosim::config::CaseDocument& document) {
   return openfoam::config::isOpenFoamCase(document) ? "openfoam_fluid_node" : "fluid_node";
 }
 
-std::vector<std::string> WholeCaseCheck::run(const config::CaseDocument& document,
+std::vector<std::string> WholeCaseCheck::run(const railcosim::config::CaseDocument& document,
                                              const Roles& roles) {
-  const config::SharedCase shared = config::SharedCaseReader::read(document);
-  const config::ConfigNode root = document.root();
+  const railcosim::config::SharedCase shared = railcosim::config::SharedCaseReader::read(document);
+  const railcosim::config::ConfigNode root = document.root();
   const bool fluidRuns = !shared.coupling || shared.coupling->mode != "none";
   const bool openfoam = openfoam::config::isOpenFoamCase(document);
   const std::string fluidCommand = !roles.fluidCommand.empty()    ? roles.fluidCommand
@@ -76,11 +76,12 @@ std::vector<std::string> WholeCaseCheck::run(const config::CaseDocument& documen
       simple_dynamics::model::makeModel(
           simple_dynamics::config::SettingsReader::fromText(document.text()));
     } catch (const std::exception& e) {
-      throw config::ConfigError(document.sourceName() + ": simple_dynamics_node: " + e.what());
+      throw railcosim::config::ConfigError(document.sourceName() +
+                                           ": simple_dynamics_node: " + e.what());
     }
     checked.emplace_back("nodes.simple_dynamics");
   }
   return checked;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::config

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::config {
 
 /// The whole-case check behind `--check` of the coupler and of every node of this build.
 ///
@@ -29,10 +29,11 @@ class WholeCaseCheck {
 
   /// The fluid program of a case without launch.fluid: openfoam_fluid_node for fluid.model
   /// openfoam, else fluid_node.
-  static std::string defaultFluidProgram(const config::CaseDocument& document);
+  static std::string defaultFluidProgram(const railcosim::config::CaseDocument& document);
 
   /// Throws config::ConfigError on the first problem; returns the node sections it validated.
-  static std::vector<std::string> run(const config::CaseDocument& document, const Roles& roles);
+  static std::vector<std::string> run(const railcosim::config::CaseDocument& document,
+                                      const Roles& roles);
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::config

@@ -2,10 +2,10 @@
 
 #include <Eigen/Core>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Computes the next iterate of a fixed-point problem x = H(x) from the last input x_k and
 /// output h_k = H(x_k) (residual r_k = h_k - x_k). Vectors are in SI units; the weights set per
@@ -25,11 +25,11 @@ class Acceleration {
   virtual int columns() const { return 0; }
   /// Restart: what the method carries from one time step to the next (between endStep() and
   /// beginStep()). Relaxation methods start every step afresh and carry nothing.
-  virtual void saveState(core::StateWriter& out) const { (void)out; }
-  virtual void restoreState(core::StateReader& in, long size) {
+  virtual void saveState(railcosim::core::StateWriter& out) const { (void)out; }
+  virtual void restoreState(railcosim::core::StateReader& in, long size) {
     (void)in;
     (void)size;
   }
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 AitkenAcceleration::AitkenAcceleration(double initialOmega)
     : initialOmega_(initialOmega), omega_(initialOmega) {}
@@ -27,4 +27,4 @@ Eigen::VectorXd AitkenAcceleration::next(const Eigen::VectorXd& x, const Eigen::
   return x + omega_ * (h - x);
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

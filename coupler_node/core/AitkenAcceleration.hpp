@@ -2,7 +2,7 @@
 
 #include "coupler_node/core/Acceleration.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Dynamic relaxation with Aitken's delta-squared factor (Irons & Tuck 1969; Kuettler & Wall
 /// 2008, Comput. Mech. 43, eq. 44): omega_k = -omega_{k-1} (r_{k-1}, r_k - r_{k-1}) /
@@ -23,4 +23,4 @@ class AitkenAcceleration final : public Acceleration {
   bool first_ = true;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -9,7 +9,7 @@
 #include "coupler_node/core/CheckedAppendFile.hpp"
 #include "coupler_node/core/ResultsWriteError.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 void writeAtomically(const std::filesystem::path& target, std::string_view text) {
   const std::filesystem::path folder =
@@ -39,4 +39,4 @@ void writeAtomically(const std::filesystem::path& target, std::string_view text)
   }
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

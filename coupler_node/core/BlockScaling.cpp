@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 Eigen::VectorXd BlockScaling::weights(const Eigen::VectorXd& reference, std::size_t perBody) {
   const auto n = static_cast<std::size_t>(reference.size());
@@ -36,4 +36,4 @@ Eigen::VectorXd BlockScaling::loadWeights(const Eigen::VectorXd& reference) {
   return weights(reference, 6);
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

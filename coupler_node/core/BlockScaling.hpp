@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Weights that make every physical block of a coupling vector count alike: translations and
 /// rotations of pos, vel and acc, forces and moments. Each block's weight is 1 / RMS of that
@@ -20,4 +20,4 @@ class BlockScaling {
   static Eigen::VectorXd weights(const Eigen::VectorXd& reference, std::size_t perBody);
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

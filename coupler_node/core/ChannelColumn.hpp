@@ -2,7 +2,7 @@
 
 #include <string>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// A channel column of timeseries.csv.
 struct ChannelColumn {
@@ -11,4 +11,4 @@ struct ChannelColumn {
   std::string node;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

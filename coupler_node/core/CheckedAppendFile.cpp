@@ -10,7 +10,7 @@
 
 #include "coupler_node/core/ResultsWriteError.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 CheckedAppendFile::CheckedAppendFile(std::filesystem::path path) : path_(std::move(path)) {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
@@ -94,4 +94,4 @@ void CheckedAppendFile::close() {
   if (::close(fd) != 0 && errno != EINTR) throw ResultsWriteError(path_, errno);
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// A file that grows by whole records only, with every write checked (POSIX file descriptor,
 /// O_APPEND). append() writes a record completely or not at all: on a failed or short write the
@@ -45,4 +45,4 @@ class CheckedAppendFile {
   std::uint64_t size_ = 0;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

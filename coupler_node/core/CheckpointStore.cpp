@@ -5,10 +5,10 @@
 #include <cstring>
 #include <fstream>
 
-#include "core/CheckpointError.hpp"
-#include "core/StateRecordType.hpp"
+#include "common/core/CheckpointError.hpp"
+#include "common/core/StateRecordType.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 std::int64_t bitsOf(std::uint64_t v) {
@@ -26,10 +26,11 @@ std::uint64_t unsignedOf(std::int64_t v) {
 /// the file cannot be read that far.
 std::string tagOf(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  char magic[sizeof(core::kStateMagic) - 1] = {};
+  char magic[sizeof(railcosim::core::kStateMagic) - 1] = {};
   std::uint32_t version = 0;
   std::uint64_t size = 0;
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, core::kStateMagic, sizeof magic) != 0 ||
+  if (!in.read(magic, sizeof magic) ||
+      std::memcmp(magic, railcosim::core::kStateMagic, sizeof magic) != 0 ||
       !in.read(reinterpret_cast<char*>(&version), sizeof version) ||
       !in.read(reinterpret_cast<char*>(&size), sizeof size) || size > 1024) {
     return {};
@@ -91,9 +92,9 @@ std::uint32_t CheckpointStore::keepFrom() const {
   return s[std::min<std::size_t>(s.size(), static_cast<std::size_t>(keep_)) - 1];
 }
 
-core::StateFileInfo CheckpointStore::write(const CheckpointRecord& r,
-                                           const std::function<void(core::StateWriter&)>& state) {
-  core::StateWriter out(tag_, r.step);
+railcosim::core::StateFileInfo CheckpointStore::write(
+    const CheckpointRecord& r, const std::function<void(railcosim::core::StateWriter&)>& state) {
+  railcosim::core::StateWriter out(tag_, r.step);
   out.put("run.time_s", r.time_s);
   out.put("run.statistics",
           std::vector<double>{static_cast<double>(r.accepted), static_cast<double>(r.iterations),
@@ -119,7 +120,7 @@ core::StateFileInfo CheckpointStore::write(const CheckpointRecord& r,
     out.put("node.write_s", n.write_s);
   }
   state(out);
-  const core::StateFileInfo info = core::StateFile::write(path(r.step), out);
+  const railcosim::core::StateFileInfo info = railcosim::core::StateFile::write(path(r.step), out);
   // Complete checkpoints beyond `keep`, oldest first. Only files of this store's naming.
   const auto all = steps();
   for (std::size_t i = static_cast<std::size_t>(keep_); i < all.size(); ++i) {
@@ -129,8 +130,8 @@ core::StateFileInfo CheckpointStore::write(const CheckpointRecord& r,
   return info;
 }
 
-core::StateReader CheckpointStore::open(std::uint32_t step, CheckpointRecord& r) const {
-  core::StateReader in = core::StateFile::read(path(step), tag_, step);
+railcosim::core::StateReader CheckpointStore::open(std::uint32_t step, CheckpointRecord& r) const {
+  railcosim::core::StateReader in = railcosim::core::StateFile::read(path(step), tag_, step);
   r = CheckpointRecord{};
   r.step = step;
   r.time_s = in.number("run.time_s");
@@ -167,4 +168,4 @@ core::StateReader CheckpointStore::open(std::uint32_t step, CheckpointRecord& r)
   return in;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "core/StateFile.hpp"
+#include "common/core/StateFile.hpp"
 #include "coupler_node/core/ChannelColumn.hpp"
 #include "coupler_node/core/ResultsPositions.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// A node's state file of a checkpoint, as the node reported it.
 struct NodeCheckpoint {
@@ -43,8 +43,9 @@ class CheckpointStore {
 
   /// Writes the coupler's file of a checkpoint (record, then `state` writes the scheme's records)
   /// and deletes the files of complete checkpoints beyond `keep`. Throws CheckpointError.
-  core::StateFileInfo write(const CheckpointRecord& record,
-                            const std::function<void(core::StateWriter&)>& state);
+  railcosim::core::StateFileInfo write(
+      const CheckpointRecord& record,
+      const std::function<void(railcosim::core::StateWriter&)>& state);
   /// Steps of the coupler files on disk written by runs of this case (their header's case tag),
   /// newest first (not yet checked). Pruning and keepFrom() count only these.
   std::vector<std::uint32_t> steps() const;
@@ -55,7 +56,7 @@ class CheckpointStore {
   void clear();
   /// Reads and checks the file of `step` into `record`; the returned reader stands at the scheme's
   /// records. Throws CheckpointError (one line naming the file).
-  core::StateReader open(std::uint32_t step, CheckpointRecord& record) const;
+  railcosim::core::StateReader open(std::uint32_t step, CheckpointRecord& record) const;
   /// Deletes the coupler files of steps after `step`.
   void removeAfter(std::uint32_t step);
   /// The oldest step kept: the nodes may delete their files of earlier steps.
@@ -69,4 +70,4 @@ class CheckpointStore {
   int keep_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -1,6 +1,6 @@
 #include "coupler_node/core/ConstantRelaxation.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 ConstantRelaxation::ConstantRelaxation(double omega) : omega_(omega) {}
 
@@ -8,4 +8,4 @@ Eigen::VectorXd ConstantRelaxation::next(const Eigen::VectorXd& x, const Eigen::
   return x + omega_ * (h - x);
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

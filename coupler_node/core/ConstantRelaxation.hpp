@@ -2,7 +2,7 @@
 
 #include "coupler_node/core/Acceleration.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// x_{k+1} = x_k + omega r_k with a fixed omega (omega = 1: plain Gauss-Seidel/Jacobi).
 class ConstantRelaxation final : public Acceleration {
@@ -17,4 +17,4 @@ class ConstantRelaxation final : public Acceleration {
   double omega_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

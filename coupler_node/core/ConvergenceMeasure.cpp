@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 ResidualNorms ConvergenceMeasure::measure(const Eigen::VectorXd& r, const Eigen::VectorXd& h,
                                           const Eigen::VectorXd& w) const {
@@ -20,4 +20,4 @@ ResidualNorms ConvergenceMeasure::measure(const Eigen::VectorXd& r, const Eigen:
   return n;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -4,7 +4,7 @@
 
 #include "coupler_node/core/CouplerSettings.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Residual norms of one coupled quantity (kinematics or loads) at one sub-iteration.
 struct ResidualNorms {
@@ -26,4 +26,4 @@ class ConvergenceMeasure {
   QuantityTolerance tolerance_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 unsigned CouplerSettings::steps() const {
   return static_cast<unsigned>(std::llround(t_end_s / dt_s));
@@ -50,4 +50,4 @@ std::string toString(PredictorKind p) {
   return "?";
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// coupling.mode: how fluid and dynamics interact (paper §4.1 comparisons).
 enum class CouplingMode {
@@ -90,4 +90,4 @@ std::string toString(SchemeKind s);
 std::string toString(AccelerationKind a);
 std::string toString(PredictorKind p);
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// The run cannot go on (divergence, a lost or failing node, a timeout); ends it with ABORT.
 class CouplingError : public std::runtime_error {
@@ -17,4 +17,4 @@ class CaseRejected : public CouplingError {
   explicit CaseRejected(const std::string& what) : CouplingError(what) {}
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

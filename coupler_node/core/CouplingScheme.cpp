@@ -9,7 +9,7 @@
 #include "coupler_node/core/CouplingError.hpp"
 #include "coupler_node/core/IQNILSAcceleration.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -49,27 +49,28 @@ CouplingScheme::CouplingScheme(const CouplerSettings& settings, CouplingTranspor
       loadsMeasure_(settings.convergence.loads),
       divergence_(settings.divergence) {}
 
-void CouplingScheme::initialize(const core::KinematicsSet& kinematics, const core::LoadSet& loads) {
+void CouplingScheme::initialize(const railcosim::core::KinematicsSet& kinematics,
+                                const railcosim::core::LoadSet& loads) {
   lastKinematics_ = kinematics;
   lastLoads_ = loads;
-  kinematicsPredictor_.accept(core::flatten(kinematics));
-  loadsPredictor_.accept(core::flatten(loads));
+  kinematicsPredictor_.accept(railcosim::core::flatten(kinematics));
+  loadsPredictor_.accept(railcosim::core::flatten(loads));
 }
 
-void CouplingScheme::saveState(core::StateWriter& out) const {
-  out.put("scheme.last_kinematics", core::flatten(lastKinematics_));
-  out.put("scheme.last_loads", core::flatten(lastLoads_));
+void CouplingScheme::saveState(railcosim::core::StateWriter& out) const {
+  out.put("scheme.last_kinematics", railcosim::core::flatten(lastKinematics_));
+  out.put("scheme.last_loads", railcosim::core::flatten(lastLoads_));
   kinematicsPredictor_.saveState(out, "scheme.kinematics_predictor");
   loadsPredictor_.saveState(out, "scheme.loads_predictor");
   acceleration_->saveState(out);
 }
 
-void CouplingScheme::restoreState(core::StateReader& in) {
+void CouplingScheme::restoreState(railcosim::core::StateReader& in) {
   const auto n = static_cast<long>(settings_.bodies.size());
-  const long nK = n * static_cast<long>(core::kKinematicsPerBody);
-  const long nL = n * static_cast<long>(core::kLoadsPerBody);
-  lastKinematics_ = core::toKinematics(in.vector("scheme.last_kinematics", nK));
-  lastLoads_ = core::toLoads(in.vector("scheme.last_loads", nL));
+  const long nK = n * static_cast<long>(railcosim::core::kKinematicsPerBody);
+  const long nL = n * static_cast<long>(railcosim::core::kLoadsPerBody);
+  lastKinematics_ = railcosim::core::toKinematics(in.vector("scheme.last_kinematics", nK));
+  lastLoads_ = railcosim::core::toLoads(in.vector("scheme.last_loads", nL));
   kinematicsPredictor_.restoreState(in, "scheme.kinematics_predictor", nK);
   loadsPredictor_.restoreState(in, "scheme.loads_predictor", nL);
   // The accelerated vector: the kinematics (serial) or kinematics and loads (parallel).
@@ -79,7 +80,7 @@ void CouplingScheme::restoreState(core::StateReader& in) {
 }
 
 StepReport CouplingScheme::advance(unsigned step) {
-  core::StepInfo info;
+  railcosim::core::StepInfo info;
   info.step = step;
   info.iteration = 0;
   info.t_s = static_cast<double>(step) * settings_.dt_s;
@@ -100,8 +101,9 @@ StepReport CouplingScheme::advance(unsigned step) {
   return report;
 }
 
-bool CouplingScheme::closeIteration(StepReport& r, IterationRecord rec, const core::StepInfo& info,
-                                    double residual, Eigen::VectorXd& x, const Eigen::VectorXd& h) {
+bool CouplingScheme::closeIteration(StepReport& r, IterationRecord rec,
+                                    const railcosim::core::StepInfo& info, double residual,
+                                    Eigen::VectorXd& x, const Eigen::VectorXd& h) {
   const unsigned k = rec.iteration;
   r.iterations = k + 1;
   if (divergence_.diverged(residual)) {
@@ -124,31 +126,32 @@ bool CouplingScheme::closeIteration(StepReport& r, IterationRecord rec, const co
   return done;
 }
 
-void CouplingScheme::finishStep(StepReport& report, const core::StepInfo& info) {
+void CouplingScheme::finishStep(StepReport& report, const railcosim::core::StepInfo& info) {
   transport_.acceptStep(info);
   lastKinematics_ = report.kinematics;
   lastLoads_ = report.loads;
-  kinematicsPredictor_.accept(core::flatten(report.kinematics));
-  loadsPredictor_.accept(core::flatten(report.loads));
+  kinematicsPredictor_.accept(railcosim::core::flatten(report.kinematics));
+  loadsPredictor_.accept(railcosim::core::flatten(report.loads));
 }
 
-StepReport CouplingScheme::advanceSinglePass(const core::StepInfo& info) {
+StepReport CouplingScheme::advanceSinglePass(const railcosim::core::StepInfo& info) {
   StepReport r;
   r.step = info.step;
   r.time_s = info.endTime();
   r.iterations = 1;
   r.converged = true;  // one pass by definition
   const std::size_t n = settings_.bodies.size();
-  const Eigen::VectorXd wK = BlockScaling::kinematicsWeights(core::flatten(lastKinematics_));
-  const Eigen::VectorXd wL = BlockScaling::loadWeights(core::flatten(lastLoads_));
+  const Eigen::VectorXd wK =
+      BlockScaling::kinematicsWeights(railcosim::core::flatten(lastKinematics_));
+  const Eigen::VectorXd wL = BlockScaling::loadWeights(railcosim::core::flatten(lastLoads_));
   Eigen::VectorXd x = kinematicsPredictor_.predict();
   Eigen::VectorXd xLoads = loadsPredictor_.predict();
-  core::LoadSet loads(n);
+  railcosim::core::LoadSet loads(n);
   if (settings_.mode == CouplingMode::OneWay) x.setZero();  // rigid nominal motion
   if (settings_.mode != CouplingMode::None) {
-    transport_.sendKinematics(info, core::toKinematics(x));
+    transport_.sendKinematics(info, railcosim::core::toKinematics(x));
     if (settings_.mode == CouplingMode::Explicit && settings_.scheme == SchemeKind::Parallel) {
-      transport_.sendLoads(info, core::toLoads(xLoads));
+      transport_.sendLoads(info, railcosim::core::toLoads(xLoads));
     }
     const auto tf = Clock::now();
     loads = transport_.receiveLoads(info);
@@ -164,34 +167,35 @@ StepReport CouplingScheme::advanceSinglePass(const core::StepInfo& info) {
   IterationRecord rec;
   rec.wallFluid_s = r.wallFluid_s;
   rec.wallDynamics_s = r.wallDynamics_s;
-  const Eigen::VectorXd h = core::flatten(r.kinematics);
+  const Eigen::VectorXd h = railcosim::core::flatten(r.kinematics);
   rec.kinematics = kinematicsMeasure_.measure(h - x, h, wK);
-  const Eigen::VectorXd l = core::flatten(loads);
+  const Eigen::VectorXd l = railcosim::core::flatten(loads);
   rec.loads = loadsMeasure_.measure(
       parallel ? Eigen::VectorXd(l - xLoads) : Eigen::VectorXd::Zero(l.size()), l, wL);
-  if (!core::allFinite(r.kinematics) || !core::allFinite(r.loads)) {
+  if (!railcosim::core::allFinite(r.kinematics) || !railcosim::core::allFinite(r.loads)) {
     throw CouplingError("non-finite values in step " + std::to_string(info.step));
   }
   r.records.push_back(rec);
   return r;
 }
 
-StepReport CouplingScheme::advanceSerial(const core::StepInfo& info) {
+StepReport CouplingScheme::advanceSerial(const railcosim::core::StepInfo& info) {
   StepReport r;
   r.step = info.step;
   r.time_s = info.endTime();
-  const Eigen::VectorXd wK = BlockScaling::kinematicsWeights(core::flatten(lastKinematics_));
-  const Eigen::VectorXd wL = BlockScaling::loadWeights(core::flatten(lastLoads_));
+  const Eigen::VectorXd wK =
+      BlockScaling::kinematicsWeights(railcosim::core::flatten(lastKinematics_));
+  const Eigen::VectorXd wL = BlockScaling::loadWeights(railcosim::core::flatten(lastLoads_));
   acceleration_->beginStep(wK);
   divergence_.beginStep();
   Eigen::VectorXd x = kinematicsPredictor_.predict();
   Eigen::VectorXd previousLoads;
   const int maxIt = settings_.convergence.maxIterations;
   for (int k = 0; k < maxIt; ++k) {
-    core::StepInfo it = info;
+    railcosim::core::StepInfo it = info;
     it.iteration = static_cast<std::uint32_t>(k);
     const auto tf = Clock::now();
-    transport_.sendKinematics(it, core::toKinematics(x));
+    transport_.sendKinematics(it, railcosim::core::toKinematics(x));
     r.loads = transport_.receiveLoads(it);
     const double wf = secondsSince(tf);
     const auto td = Clock::now();
@@ -201,8 +205,8 @@ StepReport CouplingScheme::advanceSerial(const core::StepInfo& info) {
     r.wallFluid_s += wf;
     r.wallDynamics_s += wd;
 
-    const Eigen::VectorXd h = core::flatten(r.kinematics);
-    const Eigen::VectorXd l = core::flatten(r.loads);
+    const Eigen::VectorXd h = railcosim::core::flatten(r.kinematics);
+    const Eigen::VectorXd l = railcosim::core::flatten(r.loads);
     IterationRecord rec;
     rec.iteration = static_cast<unsigned>(k);
     rec.wallFluid_s = wf;
@@ -221,12 +225,13 @@ StepReport CouplingScheme::advanceSerial(const core::StepInfo& info) {
   return r;
 }
 
-StepReport CouplingScheme::advanceParallel(const core::StepInfo& info) {
+StepReport CouplingScheme::advanceParallel(const railcosim::core::StepInfo& info) {
   StepReport r;
   r.step = info.step;
   r.time_s = info.endTime();
-  const Eigen::VectorXd wK = BlockScaling::kinematicsWeights(core::flatten(lastKinematics_));
-  const Eigen::VectorXd wL = BlockScaling::loadWeights(core::flatten(lastLoads_));
+  const Eigen::VectorXd wK =
+      BlockScaling::kinematicsWeights(railcosim::core::flatten(lastKinematics_));
+  const Eigen::VectorXd wL = BlockScaling::loadWeights(railcosim::core::flatten(lastLoads_));
   const Eigen::Index nK = wK.size();
   const Eigen::Index nL = wL.size();
   acceleration_->beginStep(concat(wK, wL));
@@ -234,11 +239,11 @@ StepReport CouplingScheme::advanceParallel(const core::StepInfo& info) {
   Eigen::VectorXd x = concat(kinematicsPredictor_.predict(), loadsPredictor_.predict());
   const int maxIt = settings_.convergence.maxIterations;
   for (int k = 0; k < maxIt; ++k) {
-    core::StepInfo it = info;
+    railcosim::core::StepInfo it = info;
     it.iteration = static_cast<std::uint32_t>(k);
     const auto t0 = Clock::now();
-    transport_.sendKinematics(it, core::toKinematics(x.head(nK)));
-    transport_.sendLoads(it, core::toLoads(x.tail(nL)));
+    transport_.sendKinematics(it, railcosim::core::toKinematics(x.head(nK)));
+    transport_.sendLoads(it, railcosim::core::toLoads(x.tail(nL)));
     r.loads = transport_.receiveLoads(it);
     const double wf = secondsSince(t0);
     r.kinematics = transport_.receiveKinematics(it);
@@ -246,7 +251,8 @@ StepReport CouplingScheme::advanceParallel(const core::StepInfo& info) {
     r.wallFluid_s += wf;
     r.wallDynamics_s += wd - wf;
 
-    const Eigen::VectorXd h = concat(core::flatten(r.kinematics), core::flatten(r.loads));
+    const Eigen::VectorXd h =
+        concat(railcosim::core::flatten(r.kinematics), railcosim::core::flatten(r.loads));
     const Eigen::VectorXd res = h - x;
     IterationRecord rec;
     rec.iteration = static_cast<unsigned>(k);
@@ -263,4 +269,4 @@ StepReport CouplingScheme::advanceParallel(const core::StepInfo& info) {
   return r;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -10,7 +10,7 @@
 #include "coupler_node/core/Predictor.hpp"
 #include "coupler_node/core/StepReport.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// The time loop of one run, independent of the transport: per step the coupling mode's
 /// exchanges (docs/protocol.md §3), the serial (Gauss-Seidel, fluid first) or parallel (Jacobi)
@@ -24,23 +24,24 @@ class CouplingScheme {
   CouplingScheme(const CouplerSettings& settings, CouplingTransport& transport);
 
   /// The solvers' initial outputs (t = 0): history of the predictor.
-  void initialize(const core::KinematicsSet& kinematics, const core::LoadSet& loads);
+  void initialize(const railcosim::core::KinematicsSet& kinematics,
+                  const railcosim::core::LoadSet& loads);
   /// Runs physical step n from t_n = n dt; throws CouplingError on divergence.
   StepReport advance(unsigned step);
   /// Restart: what carries from step to step (last accepted values, predictor histories, the
   /// acceleration's history), after a step was accepted. The divergence monitor and the
   /// convergence measures start every step afresh.
-  void saveState(core::StateWriter& out) const;
-  void restoreState(core::StateReader& in);
+  void saveState(railcosim::core::StateWriter& out) const;
+  void restoreState(railcosim::core::StateReader& in);
 
  private:
-  StepReport advanceSinglePass(const core::StepInfo& info);
-  StepReport advanceSerial(const core::StepInfo& info);
-  StepReport advanceParallel(const core::StepInfo& info);
-  void finishStep(StepReport& report, const core::StepInfo& info);
+  StepReport advanceSinglePass(const railcosim::core::StepInfo& info);
+  StepReport advanceSerial(const railcosim::core::StepInfo& info);
+  StepReport advanceParallel(const railcosim::core::StepInfo& info);
+  void finishStep(StepReport& report, const railcosim::core::StepInfo& info);
   /// Divergence check, convergence test and (unless done) the next iterate x for sub-iteration
   /// rec.iteration with output h; records rec; returns true when the step is finished.
-  bool closeIteration(StepReport& r, IterationRecord rec, const core::StepInfo& info,
+  bool closeIteration(StepReport& r, IterationRecord rec, const railcosim::core::StepInfo& info,
                       double residual, Eigen::VectorXd& x, const Eigen::VectorXd& h);
 
   const CouplerSettings& settings_;
@@ -51,11 +52,11 @@ class CouplingScheme {
   ConvergenceMeasure kinematicsMeasure_;
   ConvergenceMeasure loadsMeasure_;
   DivergenceMonitor divergence_;
-  core::KinematicsSet lastKinematics_;
-  core::LoadSet lastLoads_;
+  railcosim::core::KinematicsSet lastKinematics_;
+  railcosim::core::LoadSet lastLoads_;
 };
 
 /// Builds the acceleration of the settings.
 std::unique_ptr<Acceleration> makeAcceleration(const AccelerationSettings& settings);
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "core/BodySets.hpp"
-#include "core/StepInfo.hpp"
+#include "common/core/BodySets.hpp"
+#include "common/core/StepInfo.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// How the coupling scheme reaches the two solvers. The DDS implementation publishes on the
 /// topics of docs/protocol.md; tests use an in-process one. receive* block until the answer
@@ -11,14 +11,17 @@ namespace railcosim::coupler {
 class CouplingTransport {
  public:
   virtual ~CouplingTransport() = default;
-  virtual void beginStep(const core::StepInfo& step) = 0;
+  virtual void beginStep(const railcosim::core::StepInfo& step) = 0;
   /// Applied kinematics for the fluid (values at step.endTime()).
-  virtual void sendKinematics(const core::StepInfo& step, const core::KinematicsSet& applied) = 0;
+  virtual void sendKinematics(const railcosim::core::StepInfo& step,
+                              const railcosim::core::KinematicsSet& applied) = 0;
   /// Applied loads for the dynamics (values at step.endTime()).
-  virtual void sendLoads(const core::StepInfo& step, const core::LoadSet& applied) = 0;
-  virtual core::LoadSet receiveLoads(const core::StepInfo& step) = 0;
-  virtual core::KinematicsSet receiveKinematics(const core::StepInfo& step) = 0;
-  virtual void acceptStep(const core::StepInfo& step) = 0;
+  virtual void sendLoads(const railcosim::core::StepInfo& step,
+                         const railcosim::core::LoadSet& applied) = 0;
+  virtual railcosim::core::LoadSet receiveLoads(const railcosim::core::StepInfo& step) = 0;
+  virtual railcosim::core::KinematicsSet receiveKinematics(
+      const railcosim::core::StepInfo& step) = 0;
+  virtual void acceptStep(const railcosim::core::StepInfo& step) = 0;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 void DivergenceMonitor::beginStep() {
   count_ = 0;
@@ -41,4 +41,4 @@ bool DivergenceMonitor::diverged(double residual) {
   return false;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

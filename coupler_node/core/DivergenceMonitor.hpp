@@ -4,7 +4,7 @@
 
 #include "coupler_node/core/CouplerSettings.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Watches the residual of the sub-iterations of one step and says when they diverge: a
 /// non-finite residual, a residual above growthFactor times the smallest of the step, or
@@ -27,4 +27,4 @@ class DivergenceMonitor {
   std::string reason_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 IQNILSAcceleration::IQNILSAcceleration(double initialOmega, int maxColumns, int reuseSteps,
                                        double filterEpsilon)
@@ -79,7 +79,7 @@ Eigen::VectorXd IQNILSAcceleration::next(const Eigen::VectorXd& x, const Eigen::
   return out;
 }
 
-void IQNILSAcceleration::saveState(core::StateWriter& out) const {
+void IQNILSAcceleration::saveState(railcosim::core::StateWriter& out) const {
   out.putInteger("iqn_ils.past_steps", static_cast<std::int64_t>(past_.size()));
   for (const auto& step : past_) {
     out.putInteger("iqn_ils.columns", static_cast<std::int64_t>(step.size()));
@@ -90,7 +90,7 @@ void IQNILSAcceleration::saveState(core::StateWriter& out) const {
   }
 }
 
-void IQNILSAcceleration::restoreState(core::StateReader& in, long size) {
+void IQNILSAcceleration::restoreState(railcosim::core::StateReader& in, long size) {
   const auto steps = in.integer("iqn_ils.past_steps");
   if (steps < 0 || steps > reuseSteps_) {
     in.fail("IQN-ILS history of " + std::to_string(steps) +
@@ -117,4 +117,4 @@ void IQNILSAcceleration::endStep() {
   while (static_cast<int>(past_.size()) > reuseSteps_) past_.pop_back();
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

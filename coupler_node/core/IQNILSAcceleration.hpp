@@ -6,7 +6,7 @@
 
 #include "coupler_node/core/Acceleration.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Interface quasi-Newton with an approximation of the inverse Jacobian from a least-squares
 /// model (IQN-ILS; Degroote, Bathe & Vierendeels 2009, Comput. Struct. 87, eqs. 21-26):
@@ -24,8 +24,8 @@ class IQNILSAcceleration final : public Acceleration {
   double omega() const override { return lastUsedColumns_ == 0 ? initialOmega_ : 0.0; }
   int columns() const override { return lastUsedColumns_; }
   /// The reuse window: the V/W columns of the last reuse_steps steps.
-  void saveState(core::StateWriter& out) const override;
-  void restoreState(core::StateReader& in, long size) override;
+  void saveState(railcosim::core::StateWriter& out) const override;
+  void restoreState(railcosim::core::StateReader& in, long size) override;
 
  private:
   struct Column {
@@ -46,4 +46,4 @@ class IQNILSAcceleration final : public Acceleration {
   int lastUsedColumns_ = 0;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 void Predictor::accept(const Eigen::VectorXd& value) {
   history_.push_front(value);
@@ -20,16 +20,16 @@ Eigen::VectorXd Predictor::predict() const {
   return 3.0 * history_[0] - 3.0 * history_[1] + history_[2];
 }
 
-void Predictor::saveState(core::StateWriter& out, const std::string& name) const {
+void Predictor::saveState(railcosim::core::StateWriter& out, const std::string& name) const {
   out.putInteger(name + ".history", static_cast<std::int64_t>(history_.size()));
   for (const auto& v : history_) out.put(name + ".value", v);
 }
 
-void Predictor::restoreState(core::StateReader& in, const std::string& name, long size) {
+void Predictor::restoreState(railcosim::core::StateReader& in, const std::string& name, long size) {
   const auto n = in.integer(name + ".history");
   if (n < 0 || n > 3) in.fail("'" + name + ".history' holds " + std::to_string(n) + " values");
   history_.clear();
   for (std::int64_t i = 0; i < n; ++i) history_.push_back(in.vector(name + ".value", size));
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

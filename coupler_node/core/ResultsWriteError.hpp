@@ -5,7 +5,7 @@
 #include <string>
 #include <system_error>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// A file of the results folder could not be written (full disk, file-size limit, I/O error).
 /// The message is one line naming the file and the OS error; the coupler ends the run with
@@ -27,4 +27,4 @@ class ResultsWriteError : public std::runtime_error {
   int errnum_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -11,7 +11,7 @@
 
 #include "coupler_node/core/ResultsWriteError.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 /// Writes `bytes` zeros; returns 0 or the errno of the failed write.
@@ -56,4 +56,4 @@ void SpaceReserve::release() noexcept {
   ::unlink(path_.c_str());
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Disk space held back for the last words of a run. The constructor allocates a hidden file of
 /// `bytes` (posix_fallocate, else written zeros) and throws ResultsWriteError if it cannot;
@@ -27,4 +27,4 @@ class SpaceReserve {
   bool held_ = false;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "core/BodySets.hpp"
+#include "common/core/BodySets.hpp"
 #include "coupler_node/core/ConvergenceMeasure.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 
 /// Residuals of one sub-iteration.
 struct IterationRecord {
@@ -24,8 +24,8 @@ struct StepReport {
   double time_s = 0.0;  ///< end of the step
   unsigned iterations = 0;
   bool converged = false;
-  core::KinematicsSet kinematics;  ///< accepted, at time_s
-  core::LoadSet loads;             ///< accepted, at time_s
+  railcosim::core::KinematicsSet kinematics;  ///< accepted, at time_s
+  railcosim::core::LoadSet loads;             ///< accepted, at time_s
   std::vector<IterationRecord> records;
   double wallFluid_s = 0.0;     ///< waiting for the fluid's answers
   double wallDynamics_s = 0.0;  ///< waiting for the dynamics' answers
@@ -33,4 +33,4 @@ struct StepReport {
   double wallStep_s = 0.0;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

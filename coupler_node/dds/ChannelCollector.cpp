@@ -8,16 +8,17 @@
 #include "coupler_node/core/CouplingError.hpp"
 #include "coupler_node/output/ResultsWriter.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 using Clock = std::chrono::steady_clock;
 
-ChannelCollector::ChannelCollector(dds::Reader<msg::ChannelSample>& channels, dds::Inbox& inbox,
-                                   DdsCouplingTransport& transport, const CouplerSettings& settings)
+ChannelCollector::ChannelCollector(railcosim::dds::Reader<msg::ChannelSample>& channels,
+                                   railcosim::dds::Inbox& inbox, DdsCouplingTransport& transport,
+                                   const core::CouplerSettings& settings)
     : channels_(channels), inbox_(inbox), transport_(transport), settings_(settings) {}
 
-std::vector<ChannelColumn> ChannelCollector::merge(dds::Reader<msg::ChannelCatalog>& catalogs,
-                                                   const RunNodes& nodes) {
+std::vector<core::ChannelColumn> ChannelCollector::merge(
+    railcosim::dds::Reader<msg::ChannelCatalog>& catalogs, const RunNodes& nodes) {
   const auto catalogDeadline = Clock::now() + std::chrono::seconds(10);
   std::map<std::string, msg::ChannelCatalog> found;
   while (found.size() < nodes.all().size() && Clock::now() < catalogDeadline) {
@@ -29,12 +30,12 @@ std::vector<ChannelColumn> ChannelCollector::merge(dds::Reader<msg::ChannelCatal
   catalogsFound_ = found.size();
   // The fluid reports its loads as <car>_fz_n too: such a name clashes with a coupler column.
   std::map<std::string, int> uses;
-  for (const auto& col : ResultsWriter::stateColumns(settings_.bodies)) uses[col] = 1;
+  for (const auto& col : output::ResultsWriter::stateColumns(settings_.bodies)) uses[col] = 1;
   for (const auto& n : nodes.all()) {
     if (!found.count(n)) continue;
     for (const auto& ci : found[n].channels()) ++uses[ci.name().to_string()];
   }
-  std::vector<ChannelColumn> columns;
+  std::vector<core::ChannelColumn> columns;
   for (const auto& n : nodes.all()) {
     if (!found.count(n)) {
       spdlog::warn("node '{}' published no channel catalog: no channels from it", n);
@@ -47,7 +48,7 @@ std::vector<ChannelColumn> ChannelCollector::merge(dds::Reader<msg::ChannelCatal
     for (const auto& ci : list) {
       std::string name = ci.name().to_string();
       if (uses[name] > 1) name = n + "." + name;
-      columns.push_back(ChannelColumn{name, ci.unit().to_string(), n});
+      columns.push_back(core::ChannelColumn{name, ci.unit().to_string(), n});
     }
   }
   return columns;
@@ -65,21 +66,21 @@ std::vector<double> ChannelCollector::collect(std::uint32_t step, std::uint32_t 
     std::optional<msg::ChannelSample> s;
     while (!(s = channels_.takeFirst(match))) {
       if (Clock::now() > until) {
-        throw CouplingError("no channels from node '" + n + "' for step " + std::to_string(step) +
-                            " within run.timeouts.sample_s");
+        throw core::CouplingError("no channels from node '" + n + "' for step " +
+                                  std::to_string(step) + " within run.timeouts.sample_s");
       }
       inbox_.waitUntil(Clock::now() + std::chrono::milliseconds(100),
                        [&] { return channels_.any(match); });
       transport_.checkNodes();
     }
     if (s->values().size() != channelCount_[n]) {
-      throw CouplingError("node '" + n + "' sent " + std::to_string(s->values().size()) +
-                          " channel values for step " + std::to_string(step) +
-                          ", its catalog declares " + std::to_string(channelCount_[n]));
+      throw core::CouplingError("node '" + n + "' sent " + std::to_string(s->values().size()) +
+                                " channel values for step " + std::to_string(step) +
+                                ", its catalog declares " + std::to_string(channelCount_[n]));
     }
     values.insert(values.end(), s->values().begin(), s->values().end());
   }
   return values;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -4,12 +4,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/CheckpointError.hpp"
+#include "common/core/CheckpointError.hpp"
+#include "common/dds/TopicKind.hpp"
+#include "common/dds/TopicNames.hpp"
 #include "coupler_node/core/CouplingError.hpp"
-#include "dds/TopicKind.hpp"
-#include "dds/TopicNames.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -20,62 +20,65 @@ double seconds(Clock::duration d) {
 
 }  // namespace
 
-CheckpointCoordinator::CheckpointCoordinator(dds::Participant& participant, dds::Inbox& inbox,
-                                             dds::TrustedSenders& trust,
-                                             const CouplerSettings& settings,
+CheckpointCoordinator::CheckpointCoordinator(railcosim::dds::Participant& participant,
+                                             railcosim::dds::Inbox& inbox,
+                                             railcosim::dds::TrustedSenders& trust,
+                                             const core::CouplerSettings& settings,
                                              const std::filesystem::path& outputDir,
                                              const std::string& tag)
     : inbox_(inbox),
       settings_(settings),
       outputDir_(outputDir),
       store_(outputDir, tag, settings.checkpoint.keep),
-      reports_(participant, dds::topic::kCheckpoint, dds::TopicKind::Data, inbox, {},
-               [&trust](const msg::CheckpointReport&, const dds::TrustedSenders::Guid& w) {
-                 return trust.admits(w);
-               }),
+      reports_(participant, railcosim::dds::topic::kCheckpoint, railcosim::dds::TopicKind::Data,
+               inbox, {},
+               [&trust](const msg::CheckpointReport&,
+                        const railcosim::dds::TrustedSenders::Guid& w) { return trust.admits(w); }),
       on_(settings.checkpoint.everySteps > 0) {}
 
-core::StateReader CheckpointCoordinator::select(std::optional<std::uint32_t> fromStep,
-                                                CheckpointRecord& record) const {
+railcosim::core::StateReader CheckpointCoordinator::select(std::optional<std::uint32_t> fromStep,
+                                                           core::CheckpointRecord& record) const {
   // Every file, so that one of another case is refused with its line (it is never pruned).
   std::vector<std::uint32_t> candidates = store_.allSteps();
   if (fromStep) candidates = {*fromStep};
   if (candidates.empty()) {
-    throw CaseRejected("--restart " + outputDir_.string() +
-                       ": no checkpoint in checkpoints/coupler/ (was coupling.checkpoint set?)");
+    throw core::CaseRejected(
+        "--restart " + outputDir_.string() +
+        ": no checkpoint in checkpoints/coupler/ (was coupling.checkpoint set?)");
   }
-  std::optional<core::StateReader> found;
+  std::optional<railcosim::core::StateReader> found;
   for (const auto step : candidates) {
     try {
-      core::StateReader in = store_.open(step, record);
+      railcosim::core::StateReader in = store_.open(step, record);
       // The results files must still hold every row the checkpoint counted.
       const std::string shortFile = missingRows(record);
       if (!shortFile.empty()) {
-        if (fromStep) throw CaseRejected(shortFile);
+        if (fromStep) throw core::CaseRejected(shortFile);
         spdlog::warn("refused {}; trying the previous checkpoint", shortFile);
         continue;
       }
       found.emplace(std::move(in));
       break;
-    } catch (const core::CheckpointError& e) {
-      if (fromStep) throw CaseRejected(e.what());
+    } catch (const railcosim::core::CheckpointError& e) {
+      if (fromStep) throw core::CaseRejected(e.what());
       spdlog::warn("refused {}; trying the previous checkpoint", e.what());
     }
   }
   if (!found) {
-    throw CaseRejected("--restart " + outputDir_.string() +
-                       ": no complete, undamaged checkpoint of this case");
+    throw core::CaseRejected("--restart " + outputDir_.string() +
+                             ": no complete, undamaged checkpoint of this case");
   }
   if (record.step + 1 >= settings_.steps()) {
-    throw CaseRejected("--restart: the checkpoint of step " + std::to_string(record.step) +
-                       " (t = " + std::to_string(record.time_s) +
-                       " s) is at or beyond run.t_end_s = " + std::to_string(settings_.t_end_s) +
-                       " s; extend the run with --set run.t_end_s=<later time>");
+    throw core::CaseRejected(
+        "--restart: the checkpoint of step " + std::to_string(record.step) +
+        " (t = " + std::to_string(record.time_s) +
+        " s) is at or beyond run.t_end_s = " + std::to_string(settings_.t_end_s) +
+        " s; extend the run with --set run.t_end_s=<later time>");
   }
   return std::move(*found);
 }
 
-std::string CheckpointCoordinator::missingRows(const CheckpointRecord& record) const {
+std::string CheckpointCoordinator::missingRows(const core::CheckpointRecord& record) const {
   for (const auto& [file, bytes] :
        {std::pair<const char*, std::uint64_t>{"timeseries.csv", record.positions.timeseries},
         {"iterations.csv", record.positions.iterations},
@@ -106,9 +109,10 @@ bool CheckpointCoordinator::due(unsigned step, unsigned steps) const {
   return on_ && every > 0 && ((step + 1) % every == 0 || step + 1 == steps);
 }
 
-nlohmann::json CheckpointCoordinator::take(CheckpointRecord rec, DdsCouplingTransport& transport,
-                                           dds::PeerDirectory& peers, const RunNodes& nodes,
-                                           const std::function<void(core::StateWriter&)>& state) {
+nlohmann::json CheckpointCoordinator::take(
+    core::CheckpointRecord rec, DdsCouplingTransport& transport,
+    railcosim::dds::PeerDirectory& peers, const RunNodes& nodes,
+    const std::function<void(railcosim::core::StateWriter&)>& state) {
   const auto t0 = Clock::now();
   const std::uint32_t n = rec.step;
   reports_.discard([](const msg::CheckpointReport&) { return true; });
@@ -139,7 +143,7 @@ nlohmann::json CheckpointCoordinator::take(CheckpointRecord rec, DdsCouplingTran
       missing = "node '" + name + "': " + got->message().to_string();
       break;
     }
-    NodeCheckpoint nc;
+    core::NodeCheckpoint nc;
     nc.node = name;
     nc.role = name == nodes.fluid ? "fluid" : "dynamics";
     for (const auto& p : peers.peers()) {
@@ -174,11 +178,11 @@ nlohmann::json CheckpointCoordinator::take(CheckpointRecord rec, DdsCouplingTran
         "checkpoint of step {} (t = {} s) complete in {:.6f} s: coupler {} B in {:.6f} s{}", n,
         rec.time_s, seconds(Clock::now() - t0), info.size_bytes, ownWrite_s, sizes);
     return {{"step", n}, {"time_s", rec.time_s}, {"files", files}};
-  } catch (const core::CheckpointError& e) {
+  } catch (const railcosim::core::CheckpointError& e) {
     spdlog::warn("checkpoint of step {} not complete ({}); the previous complete one stays", n,
                  e.what());
     return nullptr;
   }
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

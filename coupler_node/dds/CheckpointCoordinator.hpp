@@ -9,17 +9,17 @@
 #include <nlohmann/json.hpp>
 
 #include "Railcosim.h"
-#include "core/StateReader.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/PeerDirectory.hpp"
+#include "common/dds/Reader.hpp"
+#include "common/dds/TrustedSenders.hpp"
 #include "coupler_node/core/CheckpointStore.hpp"
 #include "coupler_node/core/CouplerSettings.hpp"
 #include "coupler_node/dds/DdsCouplingTransport.hpp"
-#include "dds/Inbox.hpp"
-#include "dds/Participant.hpp"
-#include "dds/PeerDirectory.hpp"
-#include "dds/Reader.hpp"
-#include "dds/TrustedSenders.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 /// The coupler's side of checkpoints and restarts (docs/restart.md §2, §4). take() sends
 /// CHECKPOINT for an accepted step, collects every node's CheckpointReport (each within
@@ -31,8 +31,9 @@ namespace railcosim::coupler {
 /// whose results are written and synced.
 class CheckpointCoordinator {
  public:
-  CheckpointCoordinator(dds::Participant& participant, dds::Inbox& inbox,
-                        dds::TrustedSenders& trust, const CouplerSettings& settings,
+  CheckpointCoordinator(railcosim::dds::Participant& participant, railcosim::dds::Inbox& inbox,
+                        railcosim::dds::TrustedSenders& trust,
+                        const core::CouplerSettings& settings,
                         const std::filesystem::path& outputDir, const std::string& tag);
 
   /// Restart: the newest checkpoint that passes its checks (a refused one is logged in one line
@@ -40,7 +41,8 @@ class CheckpointCoordinator {
   /// results CSV files still hold every row the checkpoint counted. Fills `record`; the reader
   /// stands at the coupling scheme's records. Throws CaseRejected (nothing to go on from, or the
   /// checkpoint is not before run.t_end_s).
-  core::StateReader select(std::optional<std::uint32_t> fromStep, CheckpointRecord& record) const;
+  railcosim::core::StateReader select(std::optional<std::uint32_t> fromStep,
+                                      core::CheckpointRecord& record) const;
   /// A run that is not a restart: deletes the coupler files of earlier runs in the folder
   /// (--force), which would be pruned against or restarted from as if they were this run's.
   void clear();
@@ -52,20 +54,20 @@ class CheckpointCoordinator {
   /// Takes the checkpoint of `record.step` (record: time, statistics, results positions and
   /// channels; the nodes' files are added); `state` writes the coupling scheme's records. Returns
   /// the run.json entry of the complete checkpoint (files, sizes), or null if it did not complete.
-  nlohmann::json take(CheckpointRecord record, DdsCouplingTransport& transport,
-                      dds::PeerDirectory& peers, const RunNodes& nodes,
-                      const std::function<void(core::StateWriter&)>& state);
+  nlohmann::json take(core::CheckpointRecord record, DdsCouplingTransport& transport,
+                      railcosim::dds::PeerDirectory& peers, const RunNodes& nodes,
+                      const std::function<void(railcosim::core::StateWriter&)>& state);
 
  private:
   /// Empty if the results files hold every row `record` counted, else the line saying which not.
-  std::string missingRows(const CheckpointRecord& record) const;
+  std::string missingRows(const core::CheckpointRecord& record) const;
 
-  dds::Inbox& inbox_;
-  const CouplerSettings& settings_;
+  railcosim::dds::Inbox& inbox_;
+  const core::CouplerSettings& settings_;
   std::filesystem::path outputDir_;
-  CheckpointStore store_;
-  dds::Reader<msg::CheckpointReport> reports_;
+  core::CheckpointStore store_;
+  railcosim::dds::Reader<msg::CheckpointReport> reports_;
   bool on_;  ///< checkpoints in this run (off after a node never answered)
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

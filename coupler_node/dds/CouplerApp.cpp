@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Railcosim.h"
+#include "common/dds/MessageConversion.hpp"
 #include "coupler_node/core/AtomicFile.hpp"
 #include "coupler_node/core/CouplingError.hpp"
 #include "coupler_node/core/CouplingScheme.hpp"
@@ -18,9 +19,8 @@
 #include "coupler_node/dds/NodeRendezvous.hpp"
 #include "coupler_node/dds/ProgressLine.hpp"
 #include "coupler_node/dds/RunManifest.hpp"
-#include "dds/MessageConversion.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 namespace {
 
 double seconds(std::chrono::steady_clock::duration d) {
@@ -28,7 +28,8 @@ double seconds(std::chrono::steady_clock::duration d) {
 }
 
 /// Whether the nodes declare the same channel columns as the run a restart continues.
-bool sameColumns(const std::vector<ChannelColumn>& a, const std::vector<ChannelColumn>& b) {
+bool sameColumns(const std::vector<core::ChannelColumn>& a,
+                 const std::vector<core::ChannelColumn>& b) {
   bool same = a.size() == b.size();
   for (std::size_t i = 0; same && i < a.size(); ++i) {
     same = a[i].name == b[i].name && a[i].unit == b[i].unit && a[i].node == b[i].node;
@@ -38,7 +39,7 @@ bool sameColumns(const std::vector<ChannelColumn>& a, const std::vector<ChannelC
 
 }  // namespace
 
-CouplerApp::CouplerApp(CouplerSettings settings, CouplerRunOptions options)
+CouplerApp::CouplerApp(core::CouplerSettings settings, CouplerRunOptions options)
     : settings_(std::move(settings)), options_(std::move(options)) {}
 
 CouplerApp::~CouplerApp() = default;
@@ -116,7 +117,7 @@ void CouplerApp::openResults() {
 
 void CouplerApp::publishCase() {
   msg::CaseDescription c;
-  c.header(dds::makeHeader(options_.dds.runId, 0, msg::INITIAL_ITERATION, 0.0));
+  c.header(railcosim::dds::makeHeader(options_.dds.runId, 0, msg::INITIAL_ITERATION, 0.0));
   c.schema_version(msg::SCHEMA_VERSION);
   c.case_name(settings_.caseName.size() > 250 ? settings_.caseName.substr(0, 250)
                                               : settings_.caseName);
@@ -146,7 +147,7 @@ void CouplerApp::bindNodes(const std::atomic<bool>& stop) {
       NodeRendezvous(dds_->participant, dds_->peers, dds_->inbox, settings_, options_.dds)
           .wait(stop));
   dds_->transport.setNodes(*nodes_);
-  const auto untrusted = [this](const dds::TrustedSenders::Guid& w) {
+  const auto untrusted = [this](const railcosim::dds::TrustedSenders::Guid& w) {
     return !dds_->trust.admits(w);
   };
   dds_->catalogs.discardFrom(untrusted);
@@ -159,15 +160,15 @@ void CouplerApp::bindNodes(const std::atomic<bool>& stop) {
 }
 
 CouplerApp::InitialState CouplerApp::exchangeInitialState() {
-  core::LoadSet loads(settings_.bodies.size());
+  railcosim::core::LoadSet loads(settings_.bodies.size());
   if (settings_.needsFluid()) loads = dds_->transport.receiveInitialLoads();
   spdlog::debug("initial loads received");
-  core::KinematicsSet kinematics = dds_->transport.receiveInitialKinematics();
+  railcosim::core::KinematicsSet kinematics = dds_->transport.receiveInitialKinematics();
   spdlog::debug("initial kinematics received");
   // A restarted node is already past its initial state: nothing is forwarded.
   if (!options_.restart) {
-    dds_->transport.sendInitial(settings_.mode == CouplingMode::OneWay
-                                    ? core::KinematicsSet(settings_.bodies.size())
+    dds_->transport.sendInitial(settings_.mode == core::CouplingMode::OneWay
+                                    ? railcosim::core::KinematicsSet(settings_.bodies.size())
                                     : kinematics,
                                 loads);
   }
@@ -180,7 +181,7 @@ void CouplerApp::declareChannels() {
   const auto columns = channels_->merge(dds_->catalogs, *nodes_);
   if (options_.restart) {
     if (!sameColumns(columns, results_->channels())) {
-      throw CaseRejected(
+      throw core::CaseRejected(
           "--restart: the nodes declare other channels than the run being continued "
           "(restart it with the same node commands)");
     }
@@ -206,7 +207,7 @@ void CouplerApp::writeInitialState(const InitialState& initial) {
 }
 
 void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& initial) {
-  CouplingScheme scheme(settings_, dds_->transport);
+  core::CouplingScheme scheme(settings_, dds_->transport);
   scheme.initialize(initial.kinematics, initial.loads);
   unsigned firstStep = 0;
   if (options_.restart) {
@@ -219,8 +220,8 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
   const unsigned steps = settings_.steps();
   ProgressLine progress(settings_, options_.progressBar, firstStep, steps);
   for (unsigned n = firstStep; n < steps; ++n) {
-    if (stop.load()) throw CouplingError("interrupted by the user (SIGINT/SIGTERM)");
-    StepReport r = scheme.advance(n);
+    if (stop.load()) throw core::CouplingError("interrupted by the user (SIGINT/SIGTERM)");
+    core::StepReport r = scheme.advance(n);
     dds_->status.progress(n, r.iterations - 1, r.time_s);
     const auto ch = channels_->collect(n, 0);
     results_->writeState(n, r.time_s, r.iterations, r.converged, r.kinematics, r.loads, ch);
@@ -232,12 +233,12 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
   }
 }
 
-void CouplerApp::publishReport(unsigned n, const StepReport& r) {
+void CouplerApp::publishReport(unsigned n, const core::StepReport& r) {
   msg::CouplingReport rep;
-  rep.header(dds::makeHeader(options_.dds.runId, n, r.iterations - 1, r.time_s));
+  rep.header(railcosim::dds::makeHeader(options_.dds.runId, n, r.iterations - 1, r.time_s));
   rep.iterations(r.iterations);
   rep.converged(r.converged);
-  const IterationRecord last = r.records.empty() ? IterationRecord{} : r.records.back();
+  const core::IterationRecord last = r.records.empty() ? core::IterationRecord{} : r.records.back();
   rep.residual_kinematics_rel(last.kinematics.relative);
   rep.residual_kinematics_abs(last.kinematics.absolute);
   rep.residual_loads_rel(last.loads.relative);
@@ -251,9 +252,10 @@ void CouplerApp::publishReport(unsigned n, const StepReport& r) {
   dds_->reportWriter.write(rep);
 }
 
-void CouplerApp::takeCheckpoint(unsigned n, const StepReport& r, CouplingScheme& scheme) {
+void CouplerApp::takeCheckpoint(unsigned n, const core::StepReport& r,
+                                core::CouplingScheme& scheme) {
   results_->sync();  // the positions the checkpoint records are on the disk
-  CheckpointRecord rec;
+  core::CheckpointRecord rec;
   rec.step = n;
   rec.time_s = r.time_s;
   rec.accepted = stats_.accepted;
@@ -262,8 +264,9 @@ void CouplerApp::takeCheckpoint(unsigned n, const StepReport& r, CouplingScheme&
   rec.notConverged = stats_.notConverged;
   rec.positions = results_->positions();
   rec.channels = results_->channels();
-  const auto done = checkpoints_->take(rec, dds_->transport, dds_->peers, *nodes_,
-                                       [&](core::StateWriter& w) { scheme.saveState(w); });
+  const auto done =
+      checkpoints_->take(rec, dds_->transport, dds_->peers, *nodes_,
+                         [&](railcosim::core::StateWriter& w) { scheme.saveState(w); });
   if (!done.is_null()) manifest_->noteCheckpoint(n, r.time_s, done["files"]);
 }
 
@@ -298,10 +301,10 @@ void CouplerApp::awaitAcknowledgements() {
 int CouplerApp::abort(const std::exception& e, const std::atomic<bool>& stop) {
   abortReason_ = e.what();
   int exitCode = static_cast<int>(stop.load() ? CouplerExit::Interrupted : CouplerExit::Aborted);
-  if (dynamic_cast<const CaseRejected*>(&e) != nullptr) {
+  if (dynamic_cast<const core::CaseRejected*>(&e) != nullptr) {
     exitCode = static_cast<int>(CouplerExit::ConfigError);
   }
-  const bool writeFailed = dynamic_cast<const ResultsWriteError*>(&e) != nullptr;
+  const bool writeFailed = dynamic_cast<const core::ResultsWriteError*>(&e) != nullptr;
   if (writeFailed) {
     exitCode = static_cast<int>(CouplerExit::ResultsWriteFailed);
     manifest_->setError(abortReason_);
@@ -331,7 +334,7 @@ void CouplerApp::writeFinalRunJson(const std::string& state) {
       if (results_) {
         results_->writeFinalRunJson(kept.dump(2));
       } else {
-        writeAtomically(options_.outputDir / "run.json", kept.dump(2) + "\n");
+        core::writeAtomically(options_.outputDir / "run.json", kept.dump(2) + "\n");
       }
       return;
     }
@@ -347,11 +350,11 @@ void CouplerApp::writeFinalRunJson(const std::string& state) {
   try {
     std::error_code ec;
     if (std::filesystem::is_directory(options_.outputDir, ec)) {
-      writeAtomically(options_.outputDir / "run.json", manifest_->text());
+      core::writeAtomically(options_.outputDir / "run.json", manifest_->text());
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
   }
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "core/BodySets.hpp"
-#include "core/StateReader.hpp"
+#include "common/core/BodySets.hpp"
+#include "common/core/StateReader.hpp"
 #include "coupler_node/core/CheckpointStore.hpp"
 #include "coupler_node/core/CouplerSettings.hpp"
 #include "coupler_node/core/StepReport.hpp"
@@ -17,11 +17,14 @@
 #include "coupler_node/dds/RunStats.hpp"
 #include "coupler_node/output/ResultsWriter.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
+class CouplingScheme;
+}  // namespace railcosim::coupler::core
+
+namespace railcosim::coupler::dds {
 
 class ChannelCollector;
 class CheckpointCoordinator;
-class CouplingScheme;
 class RunManifest;
 struct CouplerEndpoints;
 struct RunNodes;
@@ -34,7 +37,7 @@ struct RunNodes;
 /// (The run's parts are held by pointer so that this header includes no DDS headers.)
 class CouplerApp {
  public:
-  CouplerApp(CouplerSettings settings, CouplerRunOptions options);
+  CouplerApp(core::CouplerSettings settings, CouplerRunOptions options);
   ~CouplerApp();
   CouplerApp(const CouplerApp&) = delete;
   CouplerApp& operator=(const CouplerApp&) = delete;
@@ -45,8 +48,8 @@ class CouplerApp {
   using Clock = std::chrono::steady_clock;
   /// The solvers' initial outputs (iteration INITIAL_ITERATION).
   struct InitialState {
-    core::KinematicsSet kinematics;
-    core::LoadSet loads;
+    railcosim::core::KinematicsSet kinematics;
+    railcosim::core::LoadSet loads;
   };
 
   /// Restart: finds the checkpoint to go on from and continues the run's run.json and
@@ -67,9 +70,9 @@ class CouplerApp {
   /// The accepted steps up to run.t_end_s.
   void runTimeLoop(const std::atomic<bool>& stop, const InitialState& initial);
   /// The step's CouplingReport on railcosim/coupling.
-  void publishReport(unsigned n, const StepReport& r);
+  void publishReport(unsigned n, const core::StepReport& r);
   /// The checkpoint of accepted step n (results synced first).
-  void takeCheckpoint(unsigned n, const StepReport& r, CouplingScheme& scheme);
+  void takeCheckpoint(unsigned n, const core::StepReport& r, core::CouplingScheme& scheme);
   /// FINISH to the nodes, their acknowledgement, the closed results and the final run.json.
   void finish();
   /// Waits (10 s at most) until every node reports FINISHED or ABORTED.
@@ -80,7 +83,7 @@ class CouplerApp {
   /// restored, the continued run's run.json with the attempt added to it.
   void writeFinalRunJson(const std::string& state);
 
-  CouplerSettings settings_;
+  core::CouplerSettings settings_;
   CouplerRunOptions options_;
   // The state of the run, created by run() in this order.
   Clock::time_point wallStart_;
@@ -88,15 +91,16 @@ class CouplerApp {
   std::unique_ptr<CouplerEndpoints> dds_;
   RunStats stats_;
   std::string abortReason_;
-  std::unique_ptr<RunNodes> nodes_;       ///< once bound
-  std::optional<ResultsWriter> results_;  ///< its failures end the run
+  std::unique_ptr<RunNodes> nodes_;               ///< once bound
+  std::optional<output::ResultsWriter> results_;  ///< its failures end the run
   /// A restart: the checkpoint restored. Until the nodes restored (restartPending_), an
   /// ending run has changed no results: its run.json stays, with the attempt added to it.
-  CheckpointRecord restored_;
+  core::CheckpointRecord restored_;
   bool restartPending_ = false;
   std::unique_ptr<CheckpointCoordinator> checkpoints_;
-  std::optional<core::StateReader> restoredScheme_;  ///< at the coupling scheme's records
+  std::optional<railcosim::core::StateReader>
+      restoredScheme_;  ///< at the coupling scheme's records
   std::unique_ptr<ChannelCollector> channels_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -2,14 +2,14 @@
 
 #include <spdlog/spdlog.h>
 
-#include "dds/TopicNames.hpp"
+#include "common/dds/TopicNames.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
-using dds::TopicKind;
-namespace topic = dds::topic;
+using railcosim::dds::TopicKind;
+namespace topic = railcosim::dds::topic;
 
-CouplerEndpoints::CouplerEndpoints(const CouplerSettings& settings,
+CouplerEndpoints::CouplerEndpoints(const core::CouplerSettings& settings,
                                    const CouplerRunOptions& options, const std::atomic<bool>& stop)
     : participant(options.dds, options.nodeName),
       status(participant, options.nodeName, msg::ROLE_COUPLER),
@@ -17,19 +17,19 @@ CouplerEndpoints::CouplerEndpoints(const CouplerSettings& settings,
       caseWriter(participant, topic::kCase, TopicKind::Case),
       reportWriter(participant, topic::kCoupling, TopicKind::Durable),
       catalogs(participant, topic::kChannelCatalog, TopicKind::Durable, inbox, {},
-               [this](const msg::ChannelCatalog&, const dds::TrustedSenders::Guid& w) {
+               [this](const msg::ChannelCatalog&, const railcosim::dds::TrustedSenders::Guid& w) {
                  return trust.admits(w);
                }),
       channels(participant, topic::kChannels, TopicKind::Data, inbox, {},
-               [this](const msg::ChannelSample&, const dds::TrustedSenders::Guid& w) {
+               [this](const msg::ChannelSample&, const railcosim::dds::TrustedSenders::Guid& w) {
                  return trust.admits(w);
                }),
       transport(participant, inbox, peers, settings, trust) {
   transport.setStopFlag(&stop);
-  transport.setRefusalHandler([this](const dds::PeerInfo&, const std::string& message) {
+  transport.setRefusalHandler([this](const railcosim::dds::PeerInfo&, const std::string& message) {
     spdlog::warn("{}", message);
     status.set(status.state(), message);
   });
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

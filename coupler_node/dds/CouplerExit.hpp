@@ -1,6 +1,6 @@
 #pragma once
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 /// Exit codes of coupler_node (docs/protocol.md §6). ResultsWriteFailed is sysexits' EX_IOERR.
 enum class CouplerExit : int {
@@ -11,4 +11,4 @@ enum class CouplerExit : int {
   Interrupted = 130
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "dds/DdsSettings.hpp"
+#include "common/dds/DdsSettings.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 /// What the command line gives a coupled run besides the case's settings.
 struct CouplerRunOptions {
-  dds::DdsSettings dds;
+  railcosim::dds::DdsSettings dds;
   std::string nodeName = "coupler";
   std::filesystem::path outputDir;
   std::string caseText;                ///< effective case (after extends and --set)
@@ -25,4 +25,4 @@ struct CouplerRunOptions {
   std::optional<std::uint32_t> fromStep;  ///< restart from this step's checkpoint (else newest)
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -2,15 +2,15 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/dds/MessageConversion.hpp"
+#include "common/dds/SampleError.hpp"
+#include "common/dds/TopicNames.hpp"
 #include "coupler_node/core/CouplingError.hpp"
-#include "dds/MessageConversion.hpp"
-#include "dds/SampleError.hpp"
-#include "dds/TopicNames.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
-using dds::TopicKind;
-namespace topic = dds::topic;
+using railcosim::dds::TopicKind;
+namespace topic = railcosim::dds::topic;
 
 std::vector<std::string> RunNodes::all() const {
   std::vector<std::string> out;
@@ -19,17 +19,18 @@ std::vector<std::string> RunNodes::all() const {
   return out;
 }
 
-std::vector<dds::PeerId> RunNodes::ids() const {
-  std::vector<dds::PeerId> out;
+std::vector<railcosim::dds::PeerId> RunNodes::ids() const {
+  std::vector<railcosim::dds::PeerId> out;
   if (!fluid.empty()) out.push_back({fluid, fluidParticipant});
   if (!dynamics.empty()) out.push_back({dynamics, dynamicsParticipant});
   return out;
 }
 
-DdsCouplingTransport::DdsCouplingTransport(dds::Participant& participant, dds::Inbox& inbox,
-                                           dds::PeerDirectory& peers,
-                                           const CouplerSettings& settings,
-                                           dds::TrustedSenders& trust)
+DdsCouplingTransport::DdsCouplingTransport(railcosim::dds::Participant& participant,
+                                           railcosim::dds::Inbox& inbox,
+                                           railcosim::dds::PeerDirectory& peers,
+                                           const core::CouplerSettings& settings,
+                                           railcosim::dds::TrustedSenders& trust)
     : participant_(participant),
       inbox_(inbox),
       peers_(peers),
@@ -37,22 +38,26 @@ DdsCouplingTransport::DdsCouplingTransport(dds::Participant& participant, dds::I
       control_(participant, topic::kControl, TopicKind::Control),
       kinematicsApplied_(participant, topic::kKinematicsApplied, TopicKind::Data),
       loadsApplied_(participant, topic::kLoadsApplied, TopicKind::Data),
-      kinematicsSolved_(participant, topic::kKinematicsSolved, TopicKind::Data, inbox, {},
-                        [&trust](const msg::BodyKinematics&, const dds::TrustedSenders::Guid& w) {
-                          return trust.admits(w);
-                        }),
-      loadsComputed_(participant, topic::kLoadsComputed, TopicKind::Data, inbox, {},
-                     [&trust](const msg::AeroLoads&, const dds::TrustedSenders::Guid& w) {
-                       return trust.admits(w);
-                     }),
+      kinematicsSolved_(
+          participant, topic::kKinematicsSolved, TopicKind::Data, inbox, {},
+          [&trust](const msg::BodyKinematics&, const railcosim::dds::TrustedSenders::Guid& w) {
+            return trust.admits(w);
+          }),
+      loadsComputed_(
+          participant, topic::kLoadsComputed, TopicKind::Data, inbox, {},
+          [&trust](const msg::AeroLoads&, const railcosim::dds::TrustedSenders::Guid& w) {
+            return trust.admits(w);
+          }),
       trust_(trust) {}
 
 void DdsCouplingTransport::setNodes(RunNodes nodes) {
   nodes_ = std::move(nodes);
-  std::vector<dds::TrustedSenders::Prefix> trusted;
+  std::vector<railcosim::dds::TrustedSenders::Prefix> trusted;
   for (const auto& id : nodes_.ids()) trusted.push_back(id.participant);
   trust_.bind(trusted);
-  const auto untrusted = [this](const dds::TrustedSenders::Guid& w) { return !trust_.admits(w); };
+  const auto untrusted = [this](const railcosim::dds::TrustedSenders::Guid& w) {
+    return !trust_.admits(w);
+  };
   const auto purged =
       kinematicsSolved_.discardFrom(untrusted) + loadsComputed_.discardFrom(untrusted);
   if (purged > 0) spdlog::warn("ignored {} answers from participants of no bound node", purged);
@@ -77,18 +82,19 @@ void DdsCouplingTransport::refuseIntruders() {
     } else {
       continue;
     }
-    if (!refused_.insert(p.node + "@" + dds::participantText(p.participant)).second) continue;
-    const std::string message = "refused node '" + p.node + "' (pid " + std::to_string(p.pid) +
-                                " on " + p.host + ", participant " +
-                                dds::participantText(p.participant) + "): the " +
-                                dds::toString(p.role) + " role is taken by '" + holder + ")";
+    if (!refused_.insert(p.node + "@" + railcosim::dds::participantText(p.participant)).second)
+      continue;
+    const std::string message =
+        "refused node '" + p.node + "' (pid " + std::to_string(p.pid) + " on " + p.host +
+        ", participant " + railcosim::dds::participantText(p.participant) + "): the " +
+        railcosim::dds::toString(p.role) + " role is taken by '" + holder + ")";
     if (onRefusal_) onRefusal_(p, message);
   }
 }
 
 void DdsCouplingTransport::checkNodes() {
   if (stop_ != nullptr && stop_->load()) {
-    throw CouplingError("interrupted by the user (SIGINT/SIGTERM)");
+    throw core::CouplingError("interrupted by the user (SIGINT/SIGTERM)");
   }
   peers_.poll();
   refuseIntruders();
@@ -97,27 +103,27 @@ void DdsCouplingTransport::checkNodes() {
     const auto p = peers_.find(id);
     if (!p) continue;
     if (p->state == msg::STATE_ERROR) {
-      throw CouplingError("node '" + name + "' (" + dds::toString(p->role) +
-                          ") reported an error: " + p->message);
+      throw core::CouplingError("node '" + name + "' (" + railcosim::dds::toString(p->role) +
+                                ") reported an error: " + p->message);
     }
     if (p->state == msg::STATE_FINISHED || p->state == msg::STATE_ABORTED) {
-      throw CouplingError("node '" + name + "' (" + dds::toString(p->role) + ") ended (" +
-                          dds::toString(p->state) + ": " + p->message +
-                          ") before the run finished");
+      throw core::CouplingError("node '" + name + "' (" + railcosim::dds::toString(p->role) +
+                                ") ended (" + railcosim::dds::toString(p->state) + ": " +
+                                p->message + ") before the run finished");
     }
   }
   const auto timeout =
       std::chrono::milliseconds(static_cast<long>(settings_.timeouts.peer_s * 1000.0));
   for (const auto& p : peers_.lost(nodes_.ids(), timeout)) {
-    throw CouplingError("lost node '" + p.node + "' (" + dds::toString(p.role) + ", pid " +
-                        std::to_string(p.pid) + " on " + p.host + "): no heartbeat for " +
-                        std::to_string(settings_.timeouts.peer_s) +
-                        " s; the process died or its host is unreachable");
+    throw core::CouplingError("lost node '" + p.node + "' (" + railcosim::dds::toString(p.role) +
+                              ", pid " + std::to_string(p.pid) + " on " + p.host +
+                              "): no heartbeat for " + std::to_string(settings_.timeouts.peer_s) +
+                              " s; the process died or its host is unreachable");
   }
 }
 
 template <class Msg>
-Msg DdsCouplingTransport::waitFor(dds::Reader<Msg>& reader, std::uint32_t step,
+Msg DdsCouplingTransport::waitFor(railcosim::dds::Reader<Msg>& reader, std::uint32_t step,
                                   std::uint32_t iteration, const std::string& node,
                                   const char* what) {
   using Clock = std::chrono::steady_clock;
@@ -135,7 +141,7 @@ Msg DdsCouplingTransport::waitFor(dds::Reader<Msg>& reader, std::uint32_t step,
       nextCheck = now + std::chrono::milliseconds(100);
     }
     if (now >= deadline) {
-      throw CouplingError(
+      throw core::CouplingError(
           "no " + std::string(what) + " from node '" + node + "' for " +
           (iteration == msg::INITIAL_ITERATION
                ? std::string("its initial state")
@@ -149,7 +155,7 @@ Msg DdsCouplingTransport::waitFor(dds::Reader<Msg>& reader, std::uint32_t step,
 void DdsCouplingTransport::sendControl(msg::StepAction action, std::uint32_t step, double time_s,
                                        const std::string& reason, std::uint32_t keepFromStep) {
   msg::StepControl c;
-  c.header(dds::makeHeader(participant_.settings().runId, step, 0, time_s));
+  c.header(railcosim::dds::makeHeader(participant_.settings().runId, step, 0, time_s));
   c.dt_s(dt_s_);
   c.action(action);
   c.reason(reason.size() > 1000 ? reason.substr(0, 1000) : reason);
@@ -157,7 +163,7 @@ void DdsCouplingTransport::sendControl(msg::StepAction action, std::uint32_t ste
   control_.write(c);
 }
 
-void DdsCouplingTransport::beginStep(const core::StepInfo& step) {
+void DdsCouplingTransport::beginStep(const railcosim::core::StepInfo& step) {
   dt_s_ = step.dt_s;
   // Answers of earlier steps can no longer be used.
   kinematicsSolved_.discard([&](const msg::BodyKinematics& m) {
@@ -169,55 +175,59 @@ void DdsCouplingTransport::beginStep(const core::StepInfo& step) {
   sendControl(msg::BEGIN_STEP, step.step, step.t_s);
 }
 
-void DdsCouplingTransport::sendKinematics(const core::StepInfo& step,
-                                          const core::KinematicsSet& applied) {
-  kinematicsApplied_.write(dds::toMessage(
-      applied,
-      dds::makeHeader(participant_.settings().runId, step.step, step.iteration, step.endTime())));
+void DdsCouplingTransport::sendKinematics(const railcosim::core::StepInfo& step,
+                                          const railcosim::core::KinematicsSet& applied) {
+  kinematicsApplied_.write(railcosim::dds::toMessage(
+      applied, railcosim::dds::makeHeader(participant_.settings().runId, step.step, step.iteration,
+                                          step.endTime())));
 }
 
-void DdsCouplingTransport::sendLoads(const core::StepInfo& step, const core::LoadSet& applied) {
-  loadsApplied_.write(dds::toMessage(
-      applied,
-      dds::makeHeader(participant_.settings().runId, step.step, step.iteration, step.endTime())));
+void DdsCouplingTransport::sendLoads(const railcosim::core::StepInfo& step,
+                                     const railcosim::core::LoadSet& applied) {
+  loadsApplied_.write(railcosim::dds::toMessage(
+      applied, railcosim::dds::makeHeader(participant_.settings().runId, step.step, step.iteration,
+                                          step.endTime())));
 }
 
-core::LoadSet DdsCouplingTransport::receiveLoads(const core::StepInfo& step) {
+railcosim::core::LoadSet DdsCouplingTransport::receiveLoads(const railcosim::core::StepInfo& step) {
   const auto m = waitFor(loadsComputed_, step.step, step.iteration, nodes_.fluid, "loads");
   try {
-    return dds::fromMessage(m, settings_.bodies.size(), topic::kLoadsComputed);
-  } catch (const dds::SampleError& e) {
-    throw CouplingError("node '" + nodes_.fluid + "' sent a malformed sample: " + e.what());
+    return railcosim::dds::fromMessage(m, settings_.bodies.size(), topic::kLoadsComputed);
+  } catch (const railcosim::dds::SampleError& e) {
+    throw core::CouplingError("node '" + nodes_.fluid + "' sent a malformed sample: " + e.what());
   }
 }
 
-core::KinematicsSet DdsCouplingTransport::receiveKinematics(const core::StepInfo& step) {
+railcosim::core::KinematicsSet DdsCouplingTransport::receiveKinematics(
+    const railcosim::core::StepInfo& step) {
   const auto m =
       waitFor(kinematicsSolved_, step.step, step.iteration, nodes_.dynamics, "kinematics");
   try {
-    return dds::fromMessage(m, settings_.bodies.size(), topic::kKinematicsSolved);
-  } catch (const dds::SampleError& e) {
-    throw CouplingError("node '" + nodes_.dynamics + "' sent a malformed sample: " + e.what());
+    return railcosim::dds::fromMessage(m, settings_.bodies.size(), topic::kKinematicsSolved);
+  } catch (const railcosim::dds::SampleError& e) {
+    throw core::CouplingError("node '" + nodes_.dynamics +
+                              "' sent a malformed sample: " + e.what());
   }
 }
 
-void DdsCouplingTransport::acceptStep(const core::StepInfo& step) {
+void DdsCouplingTransport::acceptStep(const railcosim::core::StepInfo& step) {
   sendControl(msg::ACCEPT_STEP, step.step, step.endTime());
 }
 
-core::LoadSet DdsCouplingTransport::receiveInitialLoads() {
-  return receiveLoads(core::StepInfo{0, msg::INITIAL_ITERATION, 0.0, 0.0});
+railcosim::core::LoadSet DdsCouplingTransport::receiveInitialLoads() {
+  return receiveLoads(railcosim::core::StepInfo{0, msg::INITIAL_ITERATION, 0.0, 0.0});
 }
 
-core::KinematicsSet DdsCouplingTransport::receiveInitialKinematics() {
-  return receiveKinematics(core::StepInfo{0, msg::INITIAL_ITERATION, 0.0, 0.0});
+railcosim::core::KinematicsSet DdsCouplingTransport::receiveInitialKinematics() {
+  return receiveKinematics(railcosim::core::StepInfo{0, msg::INITIAL_ITERATION, 0.0, 0.0});
 }
 
-void DdsCouplingTransport::sendInitial(const core::KinematicsSet& kinematics,
-                                       const core::LoadSet& loads) {
-  const auto h = dds::makeHeader(participant_.settings().runId, 0, msg::INITIAL_ITERATION, 0.0);
-  if (!nodes_.fluid.empty()) kinematicsApplied_.write(dds::toMessage(kinematics, h));
-  loadsApplied_.write(dds::toMessage(loads, h));
+void DdsCouplingTransport::sendInitial(const railcosim::core::KinematicsSet& kinematics,
+                                       const railcosim::core::LoadSet& loads) {
+  const auto h =
+      railcosim::dds::makeHeader(participant_.settings().runId, 0, msg::INITIAL_ITERATION, 0.0);
+  if (!nodes_.fluid.empty()) kinematicsApplied_.write(railcosim::dds::toMessage(kinematics, h));
+  loadsApplied_.write(railcosim::dds::toMessage(loads, h));
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

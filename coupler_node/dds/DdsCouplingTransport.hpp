@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "Railcosim.h"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/PeerDirectory.hpp"
+#include "common/dds/Reader.hpp"
+#include "common/dds/TrustedSenders.hpp"
+#include "common/dds/Writer.hpp"
 #include "coupler_node/core/CouplerSettings.hpp"
 #include "coupler_node/core/CouplingTransport.hpp"
-#include "dds/Inbox.hpp"
-#include "dds/Participant.hpp"
-#include "dds/PeerDirectory.hpp"
-#include "dds/Reader.hpp"
-#include "dds/TrustedSenders.hpp"
-#include "dds/Writer.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 /// The solver nodes of a run, by name and participant, as bound in the start-up handshake.
 struct RunNodes {
@@ -26,7 +26,7 @@ struct RunNodes {
   eprosima::fastrtps::rtps::GuidPrefix_t fluidParticipant;
   eprosima::fastrtps::rtps::GuidPrefix_t dynamicsParticipant;
   std::vector<std::string> all() const;
-  std::vector<dds::PeerId> ids() const;
+  std::vector<railcosim::dds::PeerId> ids() const;
 };
 
 /// CouplingTransport over the DDS topics of docs/protocol.md. Every wait polls the nodes'
@@ -34,16 +34,18 @@ struct RunNodes {
 /// timeout throws CouplingError naming the node; so does an answer missing after the sample
 /// timeout, or a malformed answer. Answers are read only from the participants of the bound
 /// nodes (`trust`, shared with the coupler's other readers; docs/security.md §2).
-class DdsCouplingTransport final : public CouplingTransport {
+class DdsCouplingTransport final : public core::CouplingTransport {
  public:
-  DdsCouplingTransport(dds::Participant& participant, dds::Inbox& inbox, dds::PeerDirectory& peers,
-                       const CouplerSettings& settings, dds::TrustedSenders& trust);
+  DdsCouplingTransport(railcosim::dds::Participant& participant, railcosim::dds::Inbox& inbox,
+                       railcosim::dds::PeerDirectory& peers, const core::CouplerSettings& settings,
+                       railcosim::dds::TrustedSenders& trust);
 
   /// Binds the run's nodes: from now on only their participants' answers are read (the queues
   /// are purged of everyone else's), and checkNodes() watches exactly them.
   void setNodes(RunNodes nodes);
   /// Called by checkNodes() on a node that claims a role already taken (once per node).
-  void setRefusalHandler(std::function<void(const dds::PeerInfo&, const std::string&)> h) {
+  void setRefusalHandler(
+      std::function<void(const railcosim::dds::PeerInfo&, const std::string&)> h) {
     onRefusal_ = std::move(h);
   }
   /// Refuses (once each) every node that claims a role taken by a bound node or by the coupler.
@@ -53,40 +55,43 @@ class DdsCouplingTransport final : public CouplingTransport {
   /// Throws CouplingError if a node of the run failed, ended early or went silent.
   void checkNodes();
 
-  void beginStep(const core::StepInfo& step) override;
-  void sendKinematics(const core::StepInfo& step, const core::KinematicsSet& applied) override;
-  void sendLoads(const core::StepInfo& step, const core::LoadSet& applied) override;
-  core::LoadSet receiveLoads(const core::StepInfo& step) override;
-  core::KinematicsSet receiveKinematics(const core::StepInfo& step) override;
-  void acceptStep(const core::StepInfo& step) override;
+  void beginStep(const railcosim::core::StepInfo& step) override;
+  void sendKinematics(const railcosim::core::StepInfo& step,
+                      const railcosim::core::KinematicsSet& applied) override;
+  void sendLoads(const railcosim::core::StepInfo& step,
+                 const railcosim::core::LoadSet& applied) override;
+  railcosim::core::LoadSet receiveLoads(const railcosim::core::StepInfo& step) override;
+  railcosim::core::KinematicsSet receiveKinematics(const railcosim::core::StepInfo& step) override;
+  void acceptStep(const railcosim::core::StepInfo& step) override;
 
   /// The initial outputs each solver publishes after configuring (iteration INITIAL_ITERATION).
-  core::LoadSet receiveInitialLoads();
-  core::KinematicsSet receiveInitialKinematics();
-  void sendInitial(const core::KinematicsSet& kinematics, const core::LoadSet& loads);
+  railcosim::core::LoadSet receiveInitialLoads();
+  railcosim::core::KinematicsSet receiveInitialKinematics();
+  void sendInitial(const railcosim::core::KinematicsSet& kinematics,
+                   const railcosim::core::LoadSet& loads);
   void sendControl(msg::StepAction action, std::uint32_t step, double time_s,
                    const std::string& reason = {}, std::uint32_t keepFromStep = 0);
 
  private:
   template <class Msg>
-  Msg waitFor(dds::Reader<Msg>& reader, std::uint32_t step, std::uint32_t iteration,
+  Msg waitFor(railcosim::dds::Reader<Msg>& reader, std::uint32_t step, std::uint32_t iteration,
               const std::string& node, const char* what);
 
-  dds::Participant& participant_;
-  dds::Inbox& inbox_;
-  dds::PeerDirectory& peers_;
-  const CouplerSettings& settings_;
+  railcosim::dds::Participant& participant_;
+  railcosim::dds::Inbox& inbox_;
+  railcosim::dds::PeerDirectory& peers_;
+  const core::CouplerSettings& settings_;
   RunNodes nodes_;
-  dds::Writer<msg::StepControl> control_;
-  dds::Writer<msg::BodyKinematics> kinematicsApplied_;
-  dds::Writer<msg::AeroLoads> loadsApplied_;
-  dds::Reader<msg::BodyKinematics> kinematicsSolved_;
-  dds::Reader<msg::AeroLoads> loadsComputed_;
-  dds::TrustedSenders& trust_;
-  std::function<void(const dds::PeerInfo&, const std::string&)> onRefusal_;
+  railcosim::dds::Writer<msg::StepControl> control_;
+  railcosim::dds::Writer<msg::BodyKinematics> kinematicsApplied_;
+  railcosim::dds::Writer<msg::AeroLoads> loadsApplied_;
+  railcosim::dds::Reader<msg::BodyKinematics> kinematicsSolved_;
+  railcosim::dds::Reader<msg::AeroLoads> loadsComputed_;
+  railcosim::dds::TrustedSenders& trust_;
+  std::function<void(const railcosim::dds::PeerInfo&, const std::string&)> onRefusal_;
   std::set<std::string> refused_;  ///< node@participant already refused
   double dt_s_ = 0.0;
   const std::atomic<bool>* stop_ = nullptr;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

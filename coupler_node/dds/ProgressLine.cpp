@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 namespace {
 
 double seconds(std::chrono::steady_clock::duration d) {
@@ -15,8 +15,8 @@ double seconds(std::chrono::steady_clock::duration d) {
 
 }  // namespace
 
-ProgressLine::ProgressLine(const CouplerSettings& settings, bool toTerminal, unsigned firstStep,
-                           unsigned steps)
+ProgressLine::ProgressLine(const core::CouplerSettings& settings, bool toTerminal,
+                           unsigned firstStep, unsigned steps)
     : settings_(settings),
       firstStep_(firstStep),
       steps_(steps),
@@ -34,7 +34,7 @@ ProgressLine::ProgressLine(const CouplerSettings& settings, bool toTerminal, uns
   loopStart_ = Clock::now();
 }
 
-void ProgressLine::report(unsigned n, const StepReport& r) {
+void ProgressLine::report(unsigned n, const core::StepReport& r) {
   if (bar_ != nullptr && (seconds(Clock::now() - lastBar_) >= 0.25 || n + 1 == steps_)) {
     printBar(n, r);
   }
@@ -43,7 +43,7 @@ void ProgressLine::report(unsigned n, const StepReport& r) {
   }
 }
 
-void ProgressLine::printBar(unsigned n, const StepReport& r) {
+void ProgressLine::printBar(unsigned n, const core::StepReport& r) {
   lastBar_ = Clock::now();
   const double elapsed = seconds(lastBar_ - loopStart_);
   const double rate = (n + 1 - firstStep_) / std::max(elapsed, 1e-9);
@@ -55,7 +55,7 @@ void ProgressLine::printBar(unsigned n, const StepReport& r) {
   std::fflush(bar_);
 }
 
-void ProgressLine::logLine(unsigned n, const StepReport& r) {
+void ProgressLine::logLine(unsigned n, const core::StepReport& r) {
   lastProgress_ = Clock::now();
   const double elapsed = seconds(lastProgress_ - loopStart_);
   const double rate = (n + 1 - firstStep_) / std::max(elapsed, 1e-9);
@@ -66,4 +66,4 @@ void ProgressLine::logLine(unsigned n, const StepReport& r) {
       (steps_ - n - 1) / rate, r.iterations, r.converged ? "" : " (not converged)");
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -7,7 +7,7 @@
 #include "coupler_node/core/CouplerSettings.hpp"
 #include "coupler_node/core/StepReport.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 /// Progress of the time loop: a live line on the terminal (at most every 0.25 s, if asked for
 /// and there is one, even when stderr is piped into a log) and a plain log line every
@@ -15,17 +15,17 @@ namespace railcosim::coupler {
 /// `firstStep` on a restart). Constructed when the loop starts.
 class ProgressLine {
  public:
-  ProgressLine(const CouplerSettings& settings, bool toTerminal, unsigned firstStep,
+  ProgressLine(const core::CouplerSettings& settings, bool toTerminal, unsigned firstStep,
                unsigned steps);
   /// After accepted step n.
-  void report(unsigned n, const StepReport& r);
+  void report(unsigned n, const core::StepReport& r);
 
  private:
   using Clock = std::chrono::steady_clock;
-  void printBar(unsigned n, const StepReport& r);
-  void logLine(unsigned n, const StepReport& r);
+  void printBar(unsigned n, const core::StepReport& r);
+  void logLine(unsigned n, const core::StepReport& r);
 
-  const CouplerSettings& settings_;
+  const core::CouplerSettings& settings_;
   unsigned firstStep_;
   unsigned steps_;
   Clock::time_point lastProgress_;
@@ -35,4 +35,4 @@ class ProgressLine {
   Clock::time_point loopStart_;
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -3,7 +3,7 @@
 #include <ctime>
 
 #include "Railcosim.h"
-#include "dds/MessageConversion.hpp"
+#include "common/dds/MessageConversion.hpp"
 
 #ifndef RAILCOSIM_VERSION
 #define RAILCOSIM_VERSION "0.0.0"
@@ -12,7 +12,7 @@
 #define RAILCOSIM_GIT "unknown"
 #endif
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 namespace {
 
 std::string utcNow() {
@@ -26,7 +26,7 @@ std::string utcNow() {
 
 }  // namespace
 
-RunManifest::RunManifest(const CouplerSettings& settings, const CouplerRunOptions& options)
+RunManifest::RunManifest(const core::CouplerSettings& settings, const CouplerRunOptions& options)
     : runId_(options.dds.runId), t_end_s_(settings.t_end_s) {
   doc_["railcosim_version"] = RAILCOSIM_VERSION;
   doc_["git"] = RAILCOSIM_GIT;
@@ -37,19 +37,20 @@ RunManifest::RunManifest(const CouplerSettings& settings, const CouplerRunOption
   doc_["overrides"] = options.overrides;
   doc_["case_hash"] = options.checkpointTag;
   doc_["domain"] = options.dds.domainId;
-  doc_["transport"] = dds::toString(options.dds.transport);
+  doc_["transport"] = railcosim::dds::toString(options.dds.transport);
   doc_["security"] = options.dds.securityDir.empty() ? "none" : "DDS-Security";
-  doc_["mode"] = toString(settings.mode);
-  doc_["scheme"] = toString(settings.scheme);
-  doc_["acceleration"] = toString(settings.acceleration.kind);
-  doc_["predictor"] = toString(settings.predictor);
+  doc_["mode"] = core::toString(settings.mode);
+  doc_["scheme"] = core::toString(settings.scheme);
+  doc_["acceleration"] = core::toString(settings.acceleration.kind);
+  doc_["predictor"] = core::toString(settings.predictor);
   doc_["dt_s"] = settings.dt_s;
   doc_["t_end_s"] = settings.t_end_s;
   doc_["bodies"] = settings.bodies;
   doc_["started_utc"] = utcNow();
 }
 
-void RunManifest::continueRun(const nlohmann::json& previous, const CheckpointRecord& restored) {
+void RunManifest::continueRun(const nlohmann::json& previous,
+                              const core::CheckpointRecord& restored) {
   const auto& old = previous;
   previous_ = old;
   nlohmann::json restarts = nlohmann::json::array();
@@ -75,7 +76,7 @@ void RunManifest::noteCheckpoint(unsigned step, double time_s, const nlohmann::j
 
 void RunManifest::finish(const std::string& state, const RunStats& stats, unsigned stepsPlanned,
                          double wall_s, const std::string& abortReason,
-                         const std::vector<dds::PeerInfo>& peers) {
+                         const std::vector<railcosim::dds::PeerInfo>& peers) {
   doc_["status"] = state;
   doc_["finished_utc"] = utcNow();
   doc_["steps_accepted"] = stats.accepted;
@@ -89,10 +90,10 @@ void RunManifest::finish(const std::string& state, const RunStats& stats, unsign
   nlohmann::json n = nlohmann::json::array();
   for (const auto& p : peers) {
     n.push_back({{"name", p.node},
-                 {"role", dds::toString(p.role)},
+                 {"role", railcosim::dds::toString(p.role)},
                  {"host", p.host},
                  {"pid", p.pid},
-                 {"state", dds::toString(p.state)}});
+                 {"state", railcosim::dds::toString(p.state)}});
   }
   doc_["nodes"] = n;
 }
@@ -108,4 +109,4 @@ nlohmann::json RunManifest::failedRestart(std::uint32_t fromStep, const std::str
   return kept;
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

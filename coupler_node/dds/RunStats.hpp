@@ -4,7 +4,7 @@
 
 #include "coupler_node/core/StepReport.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::dds {
 
 /// Statistics of the accepted steps of a run, for run.json, checkpoints and the closing summary.
 struct RunStats {
@@ -15,7 +15,7 @@ struct RunStats {
   double lastTime_s = 0.0;
 
   /// Counts one accepted step.
-  void add(const StepReport& r) {
+  void add(const core::StepReport& r) {
     ++accepted;
     iterations += r.iterations;
     maxIterations = std::max(maxIterations, r.iterations);
@@ -28,4 +28,4 @@ struct RunStats {
   }
 };
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::dds

@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "core/CheckpointError.hpp"
+#include "common/core/CheckpointError.hpp"
 #include "coupler_node/core/AtomicFile.hpp"
 #include "coupler_node/core/ResultsWriteError.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::output {
 namespace {
 
 // ",<v>" with the shortest text that reads back to the same double (so reruns can be compared
@@ -35,13 +35,13 @@ const std::array<const char*, 6> kLoadUnits = {"N", "N", "N", "N*m", "N*m", "N*m
 const std::filesystem::path& createdFolder(const std::filesystem::path& directory) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
-  if (ec) throw ResultsWriteError(directory, ec.value(), " (creating the results folder)");
+  if (ec) throw core::ResultsWriteError(directory, ec.value(), " (creating the results folder)");
   return directory;
 }
 
 /// A whole small file written and closed, checked.
 void writeWholeFile(const std::filesystem::path& p, const std::string& text) {
-  CheckedAppendFile out(p);
+  core::CheckedAppendFile out(p);
   out.append(text);
   out.close();
 }
@@ -66,22 +66,23 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& directory,
 }
 
 ResultsWriter::ResultsWriter(const std::filesystem::path& directory,
-                             std::vector<std::string> bodies, std::vector<ChannelColumn> channels,
-                             const Positions& at)
+                             std::vector<std::string> bodies,
+                             std::vector<core::ChannelColumn> channels, const Positions& at)
     : directory_(directory),
       bodies_(std::move(bodies)),
       channels_(std::move(channels)),
       reserve_(directory_ / kReserveFile, kReserveBytes),
-      timeseries_(CheckedAppendFile::openExisting(directory_ / "timeseries.csv")),
-      iterations_(CheckedAppendFile::openExisting(directory_ / "iterations.csv")),
-      residuals_(CheckedAppendFile::openExisting(directory_ / "residuals.csv")),
+      timeseries_(core::CheckedAppendFile::openExisting(directory_ / "timeseries.csv")),
+      iterations_(core::CheckedAppendFile::openExisting(directory_ / "iterations.csv")),
+      residuals_(core::CheckedAppendFile::openExisting(directory_ / "residuals.csv")),
       headersWritten_(true),
       resumeAt_(at) {
-  const auto check = [](const CheckedAppendFile& f, std::uint64_t want) {
+  const auto check = [](const core::CheckedAppendFile& f, std::uint64_t want) {
     if (f.size() < want) {
-      throw core::CheckpointError(f.path().string() + " has " + std::to_string(f.size()) +
-                                  " bytes, the checkpoint recorded " + std::to_string(want) +
-                                  ": rows of the run are missing, it cannot be continued");
+      throw railcosim::core::CheckpointError(
+          f.path().string() + " has " + std::to_string(f.size()) +
+          " bytes, the checkpoint recorded " + std::to_string(want) +
+          ": rows of the run are missing, it cannot be continued");
     }
   };
   check(timeseries_, at.timeseries);
@@ -118,7 +119,7 @@ void ResultsWriter::writeCase(const std::string& yamlText) {
   writeWholeFile(directory_ / "case.yaml", yamlText);
 }
 
-void ResultsWriter::setChannels(std::vector<ChannelColumn> channels) {
+void ResultsWriter::setChannels(std::vector<core::ChannelColumn> channels) {
   if (headersWritten_) throw std::logic_error("ResultsWriter: channels set after the first row");
   channels_ = std::move(channels);
 }
@@ -148,7 +149,8 @@ void ResultsWriter::writeHeaders() {
 }
 
 void ResultsWriter::writeState(long step, double time_s, unsigned iterations, bool converged,
-                               const core::KinematicsSet& kinematics, const core::LoadSet& loads,
+                               const railcosim::core::KinematicsSet& kinematics,
+                               const railcosim::core::LoadSet& loads,
                                const std::vector<double>& channels) {
   if (!headersWritten_) writeHeaders();
   if (kinematics.size() != bodies_.size() || loads.size() != bodies_.size() ||
@@ -170,8 +172,8 @@ void ResultsWriter::writeState(long step, double time_s, unsigned iterations, bo
   timeseries_.append(row);
 }
 
-void ResultsWriter::writeIterations(const StepReport& r) {
-  const IterationRecord last = r.records.empty() ? IterationRecord{} : r.records.back();
+void ResultsWriter::writeIterations(const core::StepReport& r) {
+  const core::IterationRecord last = r.records.empty() ? core::IterationRecord{} : r.records.back();
   std::string row = std::to_string(r.step);
   put(row, r.time_s);
   row += ',' + std::to_string(r.iterations) + (r.converged ? ",1" : ",0");
@@ -205,7 +207,7 @@ void ResultsWriter::writeIterations(const StepReport& r) {
 }
 
 void ResultsWriter::writeRunJson(const std::string& json) {
-  writeAtomically(directory_ / "run.json", json + "\n");
+  core::writeAtomically(directory_ / "run.json", json + "\n");
 }
 
 void ResultsWriter::close() {
@@ -219,4 +221,4 @@ void ResultsWriter::writeFinalRunJson(const std::string& json) {
   writeRunJson(json);
 }
 
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::output

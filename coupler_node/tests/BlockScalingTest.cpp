@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 /// Two bodies of a flattened LoadSet: body 0 force (4, 2, 2), moment 0; body 1 force 0, moment
@@ -89,4 +89,4 @@ TEST(BlockScaling, ScalingThenUnscalingIsTheIdentity) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 // r = (0, 0, 8, 6), w = (1, 1, 1/2, 1/2): W r = (0, 0, 4, 3), |W r| = 5; h = (6, 8, 0, 0):
@@ -73,4 +73,4 @@ TEST(ConvergenceMeasure, AnEmptyQuantityIsConverged) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -9,38 +9,38 @@
 
 #include <gtest/gtest.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/ConfigError.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigError.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::config {
 namespace {
 
 const std::string kRun = "run: {t_end_s: 1.0, dt_s: 0.01}\n";
 const std::string kTrain = "train: {cars: [{name: head}, {name: tail}]}\n";
 
-CouplerSettings read(const std::string& text) {
-  return readCouplerSettings(config::CaseDocument::fromText(text, "case.yaml"));
+core::CouplerSettings read(const std::string& text) {
+  return readCouplerSettings(railcosim::config::CaseDocument::fromText(text, "case.yaml"));
 }
 
 /// The message of the ConfigError the text gives ("" if it is accepted).
 std::string errorOf(const std::string& text) {
   try {
     read(text);
-  } catch (const config::ConfigError& e) {
+  } catch (const railcosim::config::ConfigError& e) {
     return e.what();
   }
   return "";
 }
 
 TEST(CouplerConfigReader, AMinimalCaseGivesTheDocumentedDefaults) {
-  const CouplerSettings s = read(kRun + "coupling: {mode: implicit}\n" + kTrain);
+  const core::CouplerSettings s = read(kRun + "coupling: {mode: implicit}\n" + kTrain);
   EXPECT_EQ(s.caseName, "case.yaml");
   EXPECT_EQ(s.t_end_s, 1.0);
   EXPECT_EQ(s.dt_s, 0.01);
   EXPECT_EQ(s.steps(), 100u);
-  EXPECT_EQ(s.mode, CouplingMode::Implicit);
-  EXPECT_EQ(s.scheme, SchemeKind::Serial);
-  EXPECT_EQ(s.acceleration.kind, AccelerationKind::IqnIls);
+  EXPECT_EQ(s.mode, core::CouplingMode::Implicit);
+  EXPECT_EQ(s.scheme, core::SchemeKind::Serial);
+  EXPECT_EQ(s.acceleration.kind, core::AccelerationKind::IqnIls);
   EXPECT_EQ(s.acceleration.relaxation, 0.5);
   EXPECT_EQ(s.acceleration.maxColumns, 50);
   EXPECT_EQ(s.acceleration.reuseSteps, 8);
@@ -51,7 +51,7 @@ TEST(CouplerConfigReader, AMinimalCaseGivesTheDocumentedDefaults) {
   EXPECT_EQ(s.convergence.loads.absolute, 0.0);
   EXPECT_EQ(s.convergence.minIterations, 1);
   EXPECT_EQ(s.convergence.maxIterations, 50);
-  EXPECT_EQ(s.predictor, PredictorKind::Linear);
+  EXPECT_EQ(s.predictor, core::PredictorKind::Linear);
   EXPECT_EQ(s.divergence.growthFactor, 1e4);
   EXPECT_EQ(s.divergence.growthIterations, 5);
   EXPECT_EQ(s.checkpoint.everySteps, 0u);
@@ -67,7 +67,7 @@ TEST(CouplerConfigReader, AMinimalCaseGivesTheDocumentedDefaults) {
 }
 
 TEST(CouplerConfigReader, EveryCouplingKeyReachesItsSetting) {
-  const CouplerSettings s = read(
+  const core::CouplerSettings s = read(
       "run: {t_end_s: 2.0, dt_s: 0.001, progress_interval_s: 5,\n"
       "      timeouts: {startup_s: 10, sample_s: 20, peer_s: 1.5}}\n"
       "coupling:\n"
@@ -85,9 +85,9 @@ TEST(CouplerConfigReader, EveryCouplingKeyReachesItsSetting) {
   EXPECT_EQ(s.timeouts.startup_s, 10.0);
   EXPECT_EQ(s.timeouts.sample_s, 20.0);
   EXPECT_EQ(s.timeouts.peer_s, 1.5);
-  EXPECT_EQ(s.mode, CouplingMode::Explicit);
-  EXPECT_EQ(s.scheme, SchemeKind::Parallel);
-  EXPECT_EQ(s.acceleration.kind, AccelerationKind::Aitken);
+  EXPECT_EQ(s.mode, core::CouplingMode::Explicit);
+  EXPECT_EQ(s.scheme, core::SchemeKind::Parallel);
+  EXPECT_EQ(s.acceleration.kind, core::AccelerationKind::Aitken);
   EXPECT_EQ(s.acceleration.relaxation, 0.3);
   EXPECT_EQ(s.acceleration.maxColumns, 7);
   EXPECT_EQ(s.acceleration.reuseSteps, 2);
@@ -99,7 +99,7 @@ TEST(CouplerConfigReader, EveryCouplingKeyReachesItsSetting) {
   EXPECT_EQ(s.convergence.loads.absolute, 10.0);
   EXPECT_EQ(s.convergence.minIterations, 2);
   EXPECT_EQ(s.convergence.maxIterations, 9);
-  EXPECT_EQ(s.predictor, PredictorKind::Quadratic);
+  EXPECT_EQ(s.predictor, core::PredictorKind::Quadratic);
   EXPECT_EQ(s.divergence.growthFactor, 100.0);
   EXPECT_EQ(s.divergence.growthIterations, 3);
   EXPECT_EQ(s.checkpoint.everySteps, 50u);  // 0.05 s / 0.001 s
@@ -109,23 +109,23 @@ TEST(CouplerConfigReader, EveryCouplingKeyReachesItsSetting) {
 }
 
 TEST(CouplerConfigReader, EveryModeAndEnumerationIsMapped) {
-  const std::vector<std::pair<std::string, CouplingMode>> modes = {
-      {"none", CouplingMode::None},
-      {"one_way", CouplingMode::OneWay},
-      {"explicit", CouplingMode::Explicit},
-      {"implicit", CouplingMode::Implicit}};
+  const std::vector<std::pair<std::string, core::CouplingMode>> modes = {
+      {"none", core::CouplingMode::None},
+      {"one_way", core::CouplingMode::OneWay},
+      {"explicit", core::CouplingMode::Explicit},
+      {"implicit", core::CouplingMode::Implicit}};
   for (const auto& [text, mode] : modes) {
-    const CouplerSettings s = read(kRun + "coupling: {mode: " + text + "}\n" + kTrain);
+    const core::CouplerSettings s = read(kRun + "coupling: {mode: " + text + "}\n" + kTrain);
     EXPECT_EQ(s.mode, mode) << text;
-    EXPECT_EQ(toString(s.mode), text);
-    EXPECT_EQ(s.needsFluid(), mode != CouplingMode::None) << text;
+    EXPECT_EQ(core::toString(s.mode), text);
+    EXPECT_EQ(s.needsFluid(), mode != core::CouplingMode::None) << text;
   }
-  const CouplerSettings c = read(kRun +
-                                 "coupling: {mode: implicit, acceleration: constant, "
-                                 "predictor: constant}\n" +
-                                 kTrain);
-  EXPECT_EQ(c.acceleration.kind, AccelerationKind::Constant);
-  EXPECT_EQ(c.predictor, PredictorKind::Constant);
+  const core::CouplerSettings c = read(kRun +
+                                       "coupling: {mode: implicit, acceleration: constant, "
+                                       "predictor: constant}\n" +
+                                       kTrain);
+  EXPECT_EQ(c.acceleration.kind, core::AccelerationKind::Constant);
+  EXPECT_EQ(c.predictor, core::PredictorKind::Constant);
 }
 
 TEST(CouplerConfigReader, ACaseWithoutCouplingIsRefusedNamingTheSection) {
@@ -196,4 +196,4 @@ TEST(CouplerConfigReader, EachBadKeyGivesAnErrorNamingTheKey) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::config

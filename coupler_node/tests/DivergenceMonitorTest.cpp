@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 /// Feeds the residuals in turn; returns the index of the first that diverged, -1 if none did.
@@ -94,4 +94,4 @@ TEST(DivergenceMonitor, BeginStepForgetsTheIncreasesAndTheSmallestOfTheLastStep)
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

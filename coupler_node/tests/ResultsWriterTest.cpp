@@ -17,12 +17,12 @@
 
 #include <gtest/gtest.h>
 
-#include "core/CheckpointError.hpp"
+#include "common/core/CheckpointError.hpp"
 #include "coupler_node/core/ResultsWriteError.hpp"
-#include "support/FileSizeLimit.hpp"
-#include "support/ProcessRunner.hpp"
+#include "tests/support/FileSizeLimit.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::output {
 namespace {
 
 namespace fs = std::filesystem;
@@ -59,8 +59,8 @@ class ResultsWriterFailure : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   /// A step whose numbers have long texts (about 20 characters each).
-  static StepReport step(unsigned n) {
-    StepReport r;
+  static core::StepReport step(unsigned n) {
+    core::StepReport r;
     r.step = n;
     r.time_s = 0.001 * (n + 1) + 1e-13;
     r.iterations = 3;
@@ -70,7 +70,7 @@ class ResultsWriterFailure : public ::testing::Test {
     for (auto& k : r.kinematics) k.pos.setConstant(0.1234567890123 + n);
     for (auto& l : r.loads) l.force.setConstant(-98765.43210987 * n);
     for (unsigned i = 0; i < 3; ++i) {
-      IterationRecord rec;
+      core::IterationRecord rec;
       rec.iteration = i;
       rec.kinematics.relative = 1.0 / 3.0;
       r.records.push_back(rec);
@@ -85,7 +85,7 @@ TEST_F(ResultsWriterFailure, AFullTimeseriesStopsAtARowBoundaryAndTheFinalRunJso
   ResultsWriter w(dir_, {"car1", "car2"});
   w.writeCase("run:\n  dt_s: 0.001\n");
   w.writeRunJson("{\"status\": \"running\"}");
-  w.setChannels({ChannelColumn{"p1_pa", "Pa", "fluid"}});
+  w.setChannels({core::ChannelColumn{"p1_pa", "Pa", "fluid"}});
   EXPECT_TRUE(fs::exists(dir_ / ResultsWriter::kReserveFile));
   std::string message;
   fs::path failed;
@@ -95,11 +95,11 @@ TEST_F(ResultsWriterFailure, AFullTimeseriesStopsAtARowBoundaryAndTheFinalRunJso
     testing::FileSizeLimit limit(16 * 1024);
     try {
       for (; written < 1000; ++written) {
-        const StepReport r = step(written);
+        const core::StepReport r = step(written);
         w.writeState(written, r.time_s, r.iterations, r.converged, r.kinematics, r.loads, {1e5});
         w.writeIterations(r);
       }
-    } catch (const ResultsWriteError& e) {
+    } catch (const core::ResultsWriteError& e) {
       message = e.what();
       failed = e.file();
     }
@@ -129,8 +129,8 @@ TEST_F(ResultsWriterFailure, ACompleteRunLeavesNoReserveAndTheSameRowsAsBefore) 
     w.writeRunJson("{}");
     EXPECT_EQ(fs::file_size(dir_ / ResultsWriter::kReserveFile), ResultsWriter::kReserveBytes);
     w.setChannels({});
-    core::KinematicsSet k(1);
-    core::LoadSet l(1);
+    railcosim::core::KinematicsSet k(1);
+    railcosim::core::LoadSet l(1);
     k[0].pos[2] = 0.1;
     l[0].force[2] = -2.5e4;
     w.writeState(-1, 0.0, 0, true, k, l, {});
@@ -155,7 +155,7 @@ TEST_F(ResultsWriterFailure, AResultsFolderThatCannotBeCreatedIsNamed) {
   try {
     ResultsWriter w(blocked / "out", {"car1"});
     FAIL() << "a results folder below a file was created";
-  } catch (const ResultsWriteError& e) {
+  } catch (const core::ResultsWriteError& e) {
     EXPECT_NE(std::string(e.what()).find((blocked / "out").string()), std::string::npos)
         << e.what();
   }
@@ -173,17 +173,17 @@ std::string firstLine(const fs::path& p) {
 }
 
 /// A step with two sub-iterations whose numbers are short and exact in decimal.
-StepReport twoIterationStep() {
-  StepReport r;
+core::StepReport twoIterationStep() {
+  core::StepReport r;
   r.step = 7;
   r.time_s = 0.008;
   r.iterations = 2;
   r.converged = true;
   for (unsigned i = 0; i < 2; ++i) {
-    IterationRecord rec;
+    core::IterationRecord rec;
     rec.iteration = i;
-    rec.kinematics = ResidualNorms{0.5 / (i + 1), 0.25 / (i + 1), false};
-    rec.loads = ResidualNorms{0.125, 8.0 * (i + 1), false};
+    rec.kinematics = core::ResidualNorms{0.5 / (i + 1), 0.25 / (i + 1), false};
+    rec.loads = core::ResidualNorms{0.125, 8.0 * (i + 1), false};
     rec.omega = 0.5;
     rec.columns = static_cast<int>(i);
     rec.wallFluid_s = 0.75;
@@ -201,9 +201,9 @@ using ResultsWriterFiles = ResultsWriterFailure;
 
 TEST_F(ResultsWriterFiles, HeadersNameEveryColumnAndColumnsCsvGivesItsUnitAndSource) {
   ResultsWriter w(dir_, {"head"});
-  w.setChannels({ChannelColumn{"p_tail_pa", "Pa", "fluid"}});
-  core::KinematicsSet k(1);
-  core::LoadSet l(1);
+  w.setChannels({core::ChannelColumn{"p_tail_pa", "Pa", "fluid"}});
+  railcosim::core::KinematicsSet k(1);
+  railcosim::core::LoadSet l(1);
   w.writeState(-1, 0.0, 0, true, k, l, {101325.0});
   w.close();
   std::string header = "step,time_s,iterations,converged";
@@ -257,7 +257,7 @@ TEST_F(ResultsWriterFiles, IterationsHoldTheLastSubIterationResidualsHoldEveryOn
 
 TEST_F(ResultsWriterFiles, AStepWithoutSubIterationsWritesZerosAndNoResidualRows) {
   ResultsWriter w(dir_, {"head"});
-  StepReport r;
+  core::StepReport r;
   r.step = 0;
   r.time_s = 0.001;
   r.iterations = 1;
@@ -270,21 +270,23 @@ TEST_F(ResultsWriterFiles, AStepWithoutSubIterationsWritesZerosAndNoResidualRows
 
 TEST_F(ResultsWriterFiles, ChannelsAfterTheFirstRowAndRowsOfTheWrongShapeAreRefused) {
   ResultsWriter w(dir_, {"head"});
-  w.setChannels({ChannelColumn{"p_pa", "Pa", "fluid"}});
-  core::KinematicsSet k(1);
-  core::LoadSet l(1);
+  w.setChannels({core::ChannelColumn{"p_pa", "Pa", "fluid"}});
+  railcosim::core::KinematicsSet k(1);
+  railcosim::core::LoadSet l(1);
   EXPECT_THROW(w.writeState(0, 0.001, 1, true, k, l, {}), std::logic_error);  // 1 channel declared
-  EXPECT_THROW(w.writeState(0, 0.001, 1, true, core::KinematicsSet(2), l, {1.0}), std::logic_error);
-  EXPECT_THROW(w.writeState(0, 0.001, 1, true, k, core::LoadSet(0), {1.0}), std::logic_error);
+  EXPECT_THROW(w.writeState(0, 0.001, 1, true, railcosim::core::KinematicsSet(2), l, {1.0}),
+               std::logic_error);
+  EXPECT_THROW(w.writeState(0, 0.001, 1, true, k, railcosim::core::LoadSet(0), {1.0}),
+               std::logic_error);
   w.writeState(0, 0.001, 1, true, k, l, {1.0});
   EXPECT_THROW(w.setChannels({}), std::logic_error);
   EXPECT_EQ(expectCompleteRows(dir_ / "timeseries.csv"), 1u);
 }
 
 TEST_F(ResultsWriterFiles, ARestartCutsEveryFileBackToTheCheckpointAndAppendsAfterIt) {
-  core::KinematicsSet k(1);
-  core::LoadSet l(1);
-  const std::vector<ChannelColumn> channels = {ChannelColumn{"p_pa", "Pa", "fluid"}};
+  railcosim::core::KinematicsSet k(1);
+  railcosim::core::LoadSet l(1);
+  const std::vector<core::ChannelColumn> channels = {core::ChannelColumn{"p_pa", "Pa", "fluid"}};
   ResultsWriter::Positions at;
   std::string timeseriesAtCheckpoint, residualsAtCheckpoint;
   {
@@ -334,7 +336,7 @@ TEST_F(ResultsWriterFiles, ARestartFromAFolderWithFewerBytesThanTheCheckpointIsR
   try {
     ResultsWriter r(dir_, {"head"}, {}, at);
     FAIL() << "a folder shorter than its checkpoint was continued";
-  } catch (const core::CheckpointError& e) {
+  } catch (const railcosim::core::CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find((dir_ / "iterations.csv").string() + " has "),
               std::string::npos)
         << e.what();
@@ -343,4 +345,4 @@ TEST_F(ResultsWriterFiles, ARestartFromAFolderWithFewerBytesThanTheCheckpointIsR
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::output

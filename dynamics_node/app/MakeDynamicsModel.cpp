@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
+#include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
+#include "dynamics_node/core/track/GermanSpectrum.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
 #include "dynamics_node/io/IrregularityCsv.hpp"
-#include "track/ChinaBallastlessSpectrum.hpp"
-#include "track/GermanSpectrum.hpp"
-#include "track/IrregularityGenerator.hpp"
 
 namespace railcosim::dynamics::app {
 

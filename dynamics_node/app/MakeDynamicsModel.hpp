@@ -2,11 +2,11 @@
 
 #include <memory>
 
-#include "config/CaseDocument.hpp"
-#include "core/CoupledModel.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/core/CoupledModel.hpp"
 #include "dynamics_node/config/DynamicsCase.hpp"
-#include "track/TrackIrregularity.hpp"
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/core/track/TrackIrregularity.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
 
 namespace railcosim::dynamics::app {
 

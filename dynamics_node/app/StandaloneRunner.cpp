@@ -10,8 +10,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "common/io/OpenCsv.hpp"
 #include "dynamics_node/app/MakeDynamicsModel.hpp"
-#include "io/OpenCsv.hpp"
 
 namespace railcosim::dynamics::app {
 namespace {

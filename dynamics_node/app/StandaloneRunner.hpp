@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "dynamics_node/config/DynamicsCase.hpp"
-#include "vehicle/ModalAnalysis.hpp"
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/core/vehicle/ModalAnalysis.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
 
 namespace railcosim::dynamics::app {
 

@@ -4,10 +4,10 @@
 #include <optional>
 #include <string>
 
-#include "track/IrregularityGenerator.hpp"
-#include "track/IrregularitySample.hpp"
-#include "vehicle/DynamicsSettings.hpp"
-#include "vehicle/TrainSpec.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
+#include "dynamics_node/core/track/IrregularitySample.hpp"
+#include "dynamics_node/core/vehicle/DynamicsSettings.hpp"
+#include "dynamics_node/core/vehicle/TrainSpec.hpp"
 
 namespace railcosim::dynamics::config {
 
@@ -17,7 +17,7 @@ struct IrregularitySpec {
   Source source = Source::Spectrum;
   std::string spectrum = "china-ballastless";
   track::GenerationParams generation;
-  std::string file;    ///< CSV path (resolved against the case file)
+  std::string file;  ///< CSV path (resolved against the case file)
   /// Source::Csv: the file's content, read and validated by the case reader.
   std::optional<track::IrregularitySample> csvSample;
   double scale = 1.0;  ///< factor on all components (0: ideal track)

@@ -5,13 +5,13 @@
 
 #include <sstream>
 
-#include "config/BoundedFile.hpp"
-#include "config/InputLimits.hpp"
-#include "config/SharedCaseReader.hpp"
+#include "common/config/BoundedFile.hpp"
+#include "common/config/InputLimits.hpp"
+#include "common/config/SharedCaseReader.hpp"
 #include "dynamics_node/config/VehicleFileReader.hpp"
+#include "dynamics_node/core/profiles/ProfileCatalog.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
 #include "dynamics_node/io/IrregularityCsv.hpp"
-#include "profiles/ProfileCatalog.hpp"
-#include "track/MovingTrackSection.hpp"
 
 namespace railcosim::dynamics::config {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "dynamics_node/config/DynamicsCase.hpp"
 
 namespace railcosim::dynamics::config {

@@ -1,6 +1,6 @@
 #include "dynamics_node/config/VehicleFileReader.hpp"
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 
 namespace railcosim::dynamics::config {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "config/ConfigNode.hpp"
-#include "vehicle/VehicleParams.hpp"
+#include "common/config/ConfigNode.hpp"
+#include "dynamics_node/core/vehicle/VehicleParams.hpp"
 
 namespace railcosim::dynamics::config {
 

@@ -1,12 +1,12 @@
 # Wheel–rail contact and track irregularity libraries (issue 3). Physics only: Eigen, FFTW.
-# Include root is this folder: #include "profiles/S1002Wheel.hpp", "contact/...", "track/...".
+# Include root is the project root: #include "dynamics_node/core/profiles/S1002Wheel.hpp".
 
 add_library(railcosim_profiles STATIC
   profiles/S1002Wheel.cpp
   profiles/Rail60E1.cpp
   profiles/PointProfile.cpp
   profiles/ProfileCatalog.cpp)
-target_include_directories(railcosim_profiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_profiles PUBLIC ${PROJECT_SOURCE_DIR})
 railcosim_warnings(railcosim_profiles)
 
 add_library(railcosim_contact STATIC
@@ -20,7 +20,7 @@ add_library(railcosim_contact STATIC
   contact/Creepage.cpp
   contact/ContactTable.cpp
   contact/WheelRailContact.cpp)
-target_include_directories(railcosim_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_contact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_contact PUBLIC railcosim_profiles Eigen3::Eigen PRIVATE Threads::Threads)
 railcosim_warnings(railcosim_contact)
 
@@ -40,7 +40,7 @@ add_library(railcosim_track STATIC
   track/TrackReceptance.cpp
   track/MovingTrackSection.cpp
   track/DiscreteSupportTrack.cpp)
-target_include_directories(railcosim_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_track PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_track PUBLIC PkgConfig::FFTW3 Eigen3::Eigen)
 railcosim_warnings(railcosim_track)
 

@@ -3,7 +3,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "track/IrregularitySample.hpp"
+#include "dynamics_node/core/track/IrregularitySample.hpp"
 
 namespace railcosim::dynamics::io {
 

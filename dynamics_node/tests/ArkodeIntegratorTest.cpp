@@ -5,7 +5,7 @@
 // (Prothero & Robinson 1974, y = sin t) at hλ = −10⁴, where an explicit method explodes. Then
 // the contract the coupling relies on: a redo from the same start gives the same bits, a
 // restart from saveState() continues bit for bit, and a failed step is reported, not thrown.
-#include "vehicle/ArkodeIntegrator.hpp"
+#include "dynamics_node/core/vehicle/ArkodeIntegrator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
 
 using vehicle::ArkodeIntegrator;
@@ -154,4 +154,4 @@ TEST(ArkodeIntegrator, InvalidSettingsAndTimesAreRefused) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

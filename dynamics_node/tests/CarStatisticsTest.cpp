@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "vehicle/CarStatistics.hpp"
-#include "vehicle/SperlingWindows.hpp"
+#include "dynamics_node/core/vehicle/CarStatistics.hpp"
+#include "dynamics_node/core/vehicle/SperlingWindows.hpp"
 
 namespace railcosim::dynamics::vehicle {
 namespace {

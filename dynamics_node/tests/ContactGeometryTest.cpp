@@ -1,5 +1,5 @@
 // Wheel–rail contact geometry of S1002 on 60E1 (references.md; EN 15302 for the conicity).
-#include "contact/ContactGeometry.hpp"
+#include "dynamics_node/core/contact/ContactGeometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,13 +8,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "profiles/PointProfile.hpp"
-#include "profiles/Rail60E1.hpp"
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/profiles/PointProfile.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
-using namespace railcosim::dynamics;
-using contact::ContactGeometry;
-using contact::WheelsetTrackParams;
+namespace railcosim::dynamics::contact {
 
 namespace {
 
@@ -180,3 +178,5 @@ TEST(ContactGeometryTest, ConicityAtTheCrh3BackToBackDistance) {
   EXPECT_LT(g.equivalentConicity(3.0, 200), 0.03);
   EXPECT_GT(g.equivalentConicity(4.0, 200), 2.0 * g.equivalentConicity(3.5, 200));
 }
+
+}  // namespace railcosim::dynamics::contact

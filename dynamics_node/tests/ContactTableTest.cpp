@@ -1,5 +1,5 @@
 // Contact tables: exact at the nodes, accurate and overshoot-free between them.
-#include "contact/ContactTable.hpp"
+#include "dynamics_node/core/contact/ContactTable.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,10 @@
 #include <cmath>
 #include <memory>
 
-#include "profiles/Rail60E1.hpp"
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
-using namespace railcosim::dynamics;
-using namespace railcosim::dynamics::contact;
+namespace railcosim::dynamics::contact {
 
 namespace {
 
@@ -120,3 +119,5 @@ TEST_F(ContactTableTest, RigidPoseClosesBothGaps) {
     EXPECT_NEAR(gR, 0.0, 1e-7) << y;
   }
 }
+
+}  // namespace railcosim::dynamics::contact

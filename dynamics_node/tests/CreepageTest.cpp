@@ -1,13 +1,14 @@
 // Creepages from wheelset kinematics against the classical linearised expressions
 // (e.g. Iwnicki (ed.), Handbook of Railway Vehicle Dynamics 2006, ch. 7; Wickens 2003).
-#include "contact/Creepage.hpp"
+#include "dynamics_node/core/contact/Creepage.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using namespace railcosim::dynamics::contact;
 using Eigen::Vector3d;
+
+namespace railcosim::dynamics::contact {
 
 // Pure rolling of a centred wheelset: no longitudinal or lateral creep, spin −sinγ/r0 on the
 // left wheel and +sinγ/r0 on the right (normal tilted towards the track centre).
@@ -33,3 +34,5 @@ TEST(CreepageTest, MatchesLinearisedWheelsetCreepages) {
   EXPECT_NEAR(L.eta, yd / V - psi, 1e-5);
   EXPECT_NEAR(L.phi_1pm, psid / V, 1e-9);
 }
+
+}  // namespace railcosim::dynamics::contact

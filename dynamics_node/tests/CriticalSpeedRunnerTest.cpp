@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "VehicleTestSupport.hpp"
 #include "dynamics_node/app/CriticalSpeedRunner.hpp"
-#include "vehicle/ModalAnalysis.hpp"
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/core/vehicle/ModalAnalysis.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::app {
 namespace {
 
 using namespace vehicle;
@@ -73,4 +73,4 @@ TEST(CriticalSpeedRunner, RejectsAnInvertedRamp) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::app

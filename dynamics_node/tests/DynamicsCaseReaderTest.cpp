@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/CaseOverrides.hpp"
-#include "config/ConfigError.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseOverrides.hpp"
+#include "common/config/ConfigError.hpp"
 #include "dynamics_node/app/MakeDynamicsModel.hpp"
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
 #include "dynamics_node/config/VehicleFileReader.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::config {
 namespace {
 
 const std::string kVehicle = std::string(RAILCOSIM_SOURCE_DIR) + "/cases/paper/vehicle_crh3.yaml";
@@ -164,4 +164,4 @@ TEST(DynamicsCaseReader, IrregularityDoesNotDependOnTheRunLength) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::config

@@ -1,15 +1,15 @@
 // FASTSIM (Kalker 1982) against Kalker's linear theory (small creepage) and Coulomb
 // saturation (large creepage); Shen–Hedrick–Elkins (1983) likewise.
-#include "contact/Fastsim.hpp"
+#include "dynamics_node/core/contact/Fastsim.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "contact/LinearCreep.hpp"
-#include "contact/ShenHedrickElkins.hpp"
+#include "dynamics_node/core/contact/LinearCreep.hpp"
+#include "dynamics_node/core/contact/ShenHedrickElkins.hpp"
 
-using namespace railcosim::dynamics::contact;
+namespace railcosim::dynamics::contact {
 
 namespace {
 CreepInput baseInput() {
@@ -79,3 +79,5 @@ TEST(ShenHedrickElkinsTest, LinearForSmallAndSaturatedForLargeCreepage) {
     EXPECT_LE(u * ShenHedrickElkins::reduction(u), 1.0 + 1e-12) << u;
   }
 }
+
+}  // namespace railcosim::dynamics::contact

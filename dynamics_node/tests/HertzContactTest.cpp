@@ -1,13 +1,12 @@
 // Hertz elliptical contact (Johnson 1985, Contact Mechanics §4.2; Timoshenko & Goodier 1951,
 // Theory of Elasticity §140, table of m and n).
-#include "contact/HertzContact.hpp"
+#include "dynamics_node/core/contact/HertzContact.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using railcosim::dynamics::contact::ElasticMaterial;
-using railcosim::dynamics::contact::HertzContact;
+namespace railcosim::dynamics::contact {
 
 // Sphere of radius R on a plane: a = (3NR/(4E*))^(1/3), δ = a²/R, p0 = 3N/(2πa²).
 TEST(HertzContactTest, SphereOnPlane) {
@@ -74,3 +73,5 @@ TEST(HertzContactTest, RatioInversionRoundTrip) {
   }
   EXPECT_THROW(HertzContact::constants(-1.0, 1.0, 1e11), std::invalid_argument);
 }
+
+}  // namespace railcosim::dynamics::contact

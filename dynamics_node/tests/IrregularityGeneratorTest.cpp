@@ -1,17 +1,17 @@
 // Track irregularity samples against their target spectra: TB/T 3352-2014 (Chinese ballastless)
 // and the German high-speed spectra (references.md), checked with Welch (1967) estimates.
-#include "track/IrregularityGenerator.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 
-#include "track/ChinaBallastlessSpectrum.hpp"
-#include "track/GermanSpectrum.hpp"
-#include "track/WelchPsd.hpp"
+#include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
+#include "dynamics_node/core/track/GermanSpectrum.hpp"
+#include "dynamics_node/core/track/WelchPsd.hpp"
 
-using namespace railcosim::dynamics::track;
+namespace railcosim::dynamics::track {
 
 namespace {
 
@@ -143,3 +143,5 @@ TEST(IrregularityGeneratorTest, RejectsBadParameters) {
   p.length_m = -1;
   EXPECT_THROW(IrregularityGenerator::generate(s, p), std::invalid_argument);
 }
+
+}  // namespace railcosim::dynamics::track

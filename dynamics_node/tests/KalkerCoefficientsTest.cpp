@@ -1,11 +1,11 @@
 // Kalker's linear-theory coefficients, Kalker (1990) Table E.3.
-#include "contact/KalkerCoefficients.hpp"
+#include "dynamics_node/core/contact/KalkerCoefficients.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using railcosim::dynamics::contact::KalkerCoefficients;
+namespace railcosim::dynamics::contact {
 
 // Published entries are reproduced at the table nodes (a/b = 1, 0.5, 0.1 and b/a = 0.5, 0.1).
 TEST(KalkerCoefficientsTest, ReproducesPublishedEntries) {
@@ -47,3 +47,5 @@ TEST(KalkerCoefficientsTest, InterpolatesBetweenNodes) {
   EXPECT_DOUBLE_EQ(KalkerCoefficients::at(20.0, 0.25).c11, 11.7);
   EXPECT_THROW(KalkerCoefficients::at(1.0, 0.7), std::invalid_argument);
 }
+
+}  // namespace railcosim::dynamics::contact

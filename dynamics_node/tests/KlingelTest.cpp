@@ -8,16 +8,14 @@
 
 #include <gtest/gtest.h>
 
-#include "VehicleTestSupport.hpp"
-#include "vehicle/ArkodeIntegrator.hpp"
-#include "vehicle/EquilibriumSolver.hpp"
-#include "vehicle/FdJacobian.hpp"
-#include "vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/ArkodeIntegrator.hpp"
+#include "dynamics_node/core/vehicle/EquilibriumSolver.hpp"
+#include "dynamics_node/core/vehicle/FdJacobian.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
-
-using namespace vehicle;
 
 TEST(Klingel, FreeWheelsetOscillatesWithTheKinematicWavelength) {
   const auto wr = test::sharedWheelRail();
@@ -86,4 +84,4 @@ TEST(Klingel, FreeWheelsetOscillatesWithTheKinematicWavelength) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

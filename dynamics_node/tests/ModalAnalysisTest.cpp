@@ -7,14 +7,12 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "VehicleTestSupport.hpp"
-#include "vehicle/ModalAnalysis.hpp"
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/core/vehicle/ModalAnalysis.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
-
-using namespace vehicle;
 
 std::vector<Mode> modesOf(const TrainSpec& spec, const DynamicsSettings& settings) {
   TrainDynamicsModel m(spec, test::sharedWheelRail(), nullptr, settings);
@@ -134,12 +132,10 @@ TEST(ModalAnalysis, AntiYawDampersStabiliseBogieHuntingAt360) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
-
-using namespace vehicle;
 
 /// The least damped mode below 5 Hz.
 Mode leastDampedBelow5Hz(const std::vector<Mode>& modes) {
@@ -188,4 +184,4 @@ TEST(ModalAnalysis, CarBodyHuntingIsALowConicityMode) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

@@ -6,14 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "track/DiscreteSupportTrack.hpp"
-#include "track/MovingTrackSection.hpp"
-#include "track/TrackReceptance.hpp"
+#include "dynamics_node/core/track/DiscreteSupportTrack.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
+#include "dynamics_node/core/track/TrackReceptance.hpp"
 
-using railcosim::dynamics::track::DiscreteSupportTrack;
-using railcosim::dynamics::track::MovingTrackSection;
-using railcosim::dynamics::track::SlabTrackParams;
-using railcosim::dynamics::track::TrackReceptance;
+namespace railcosim::dynamics::track {
 
 namespace {
 const double kPi = std::acos(-1.0);
@@ -79,3 +76,5 @@ TEST(DiscreteSupportTrack, StaticComplianceMatchesTheContinuousModel) {
     EXPECT_NEAR(fe.lateral(0.0, at).real() / TrackReceptance::lateral(p, 0.0).real(), 1.0, 0.05);
   }
 }
+
+}  // namespace railcosim::dynamics::track

@@ -4,7 +4,7 @@
 // (natural frequency √(k/m), damping ratio c / 2√(km)), the bounce and pitch of a body on two
 // springs (√(2k/m), √(2k a²/I); e.g. Wickens, Fundamentals of Rail Vehicle Dynamics, §2), the
 // moment r × F of a force at a lever arm, a Maxwell damper's internal state and the load inputs.
-#include "vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,14 +15,13 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "VehicleTestSupport.hpp"
-#include "vehicle/ArkodeIntegrator.hpp"
-#include "vehicle/FdJacobian.hpp"
+#include "dynamics_node/core/vehicle/ArkodeIntegrator.hpp"
+#include "dynamics_node/core/vehicle/FdJacobian.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
 
-using namespace vehicle;
 using Eigen::Vector3d;
 
 /// A system at 50 m/s; its contact is never evaluated (no wheelsets).
@@ -194,4 +193,4 @@ TEST(MultibodySystem, NonPhysicalParametersAreRefused) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

@@ -1,5 +1,5 @@
 // Point-file profiles: natural cubic spline through measured points.
-#include "profiles/PointProfile.hpp"
+#include "dynamics_node/core/profiles/PointProfile.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
-using railcosim::dynamics::profiles::PointProfile;
-using railcosim::dynamics::profiles::S1002Wheel;
+namespace railcosim::dynamics::profiles {
 
 namespace {
 std::string writeTemp(const std::string& name, const std::string& text) {
@@ -56,3 +55,5 @@ TEST(PointProfileTest, RejectsBadFilesWithLineNumbers) {
                std::invalid_argument);
   EXPECT_THROW(PointProfile::fromFile("/nonexistent/profile.txt"), std::invalid_argument);
 }
+
+}  // namespace railcosim::dynamics::profiles

@@ -1,12 +1,12 @@
 // 60E1 / UIC60 rail head (EN 13674-1) from its arcs (the project's reference-data notes,
 // references.md, "Rail 60E1").
-#include "profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using railcosim::dynamics::profiles::Rail60E1;
+namespace railcosim::dynamics::profiles {
 
 // Published arc centres (±7.5005, −80.128) and (±23.016, −14.949): our centres follow from the
 // tangent points and must agree to the published precision.
@@ -48,3 +48,5 @@ TEST(Rail60E1Test, ContinuousAndSymmetric) {
   EXPECT_DOUBLE_EQ(r.evaluate(0.0).z_mm, 0.0);
   EXPECT_NEAR(r.evaluate(5.0).d2z_mm, -1.0 / 300.0, 1e-5);  // crown radius 300 mm
 }
+
+}  // namespace railcosim::dynamics::profiles

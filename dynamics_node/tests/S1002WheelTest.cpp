@@ -1,13 +1,13 @@
 // S1002 wheel profile (EN 13715) from the DLR / Netter et al. section polynomials
 // (the project's reference-data notes, references.md, "Wheel profile S1002").
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <utility>
 
-using railcosim::dynamics::profiles::S1002Wheel;
+namespace railcosim::dynamics::profiles {
 
 // Adjacent sections meet with continuous height and slope (references.md: within 1e-4 mm).
 // Measured with the published coefficients: every joint is below 1e-7 mm except C/D at
@@ -71,3 +71,5 @@ TEST(S1002WheelTest, DerivativesMatchFiniteDifferences) {
     EXPECT_NEAR(p.d2z_mm, fd2, 1e-3 * (1 + std::fabs(fd2))) << "s = " << s;
   }
 }
+
+}  // namespace railcosim::dynamics::profiles

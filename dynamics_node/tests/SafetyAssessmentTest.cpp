@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
-#include "vehicle/ButterworthLowPass.hpp"
-#include "vehicle/SafetyAssessment.hpp"
-#include "vehicle/SlidingMean.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "dynamics_node/core/vehicle/ButterworthLowPass.hpp"
+#include "dynamics_node/core/vehicle/SafetyAssessment.hpp"
+#include "dynamics_node/core/vehicle/SlidingMean.hpp"
 
 namespace railcosim::dynamics::vehicle {
 namespace {

@@ -6,15 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "VehicleTestSupport.hpp"
-#include "track/MovingTrackSection.hpp"
-#include "vehicle/ModalAnalysis.hpp"
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
+#include "dynamics_node/core/vehicle/ModalAnalysis.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
-
-using namespace vehicle;
 
 config::DynamicsCase oneCar(TrackModel model) {
   config::DynamicsCase dc = test::paperCase();
@@ -92,4 +90,4 @@ TEST(SlabTrack, WheelsetModesOnTheTrackAreTheDampedP2Modes) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

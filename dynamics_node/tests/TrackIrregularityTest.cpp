@@ -1,17 +1,18 @@
 // Runtime evaluation of irregularities and the measured-CSV reader.
-#include "track/TrackIrregularity.hpp"
+#include "dynamics_node/core/track/TrackIrregularity.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 
+#include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
 #include "dynamics_node/io/IrregularityCsv.hpp"
-#include "track/ChinaBallastlessSpectrum.hpp"
-#include "track/IrregularityGenerator.hpp"
 
-using namespace railcosim::dynamics::track;
 using railcosim::dynamics::io::IrregularityCsv;
+
+namespace railcosim::dynamics::track {
 
 // A single harmonic sampled at 10 points per wavelength: cubic Hermite with exact slopes has the
 // error bound h^4 max|f(4)| / 384 (de Boor, A Practical Guide to Splines, ch. II), here
@@ -97,3 +98,5 @@ TEST(TrackIrregularityTest, CsvRoundTripAndValidation) {
   bad(h + "0,0,0,0,0\n1,0,0,0,0\n2.5,0,0,0,0\n3,0,0,0,0\n", "uniformly spaced");
   bad(h + "0,0,0,0,0\n", "at least 4 rows");
 }
+
+}  // namespace railcosim::dynamics::track

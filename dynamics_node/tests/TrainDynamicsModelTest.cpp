@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "VehicleTestSupport.hpp"
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
 
 using vehicle::TrainDynamicsModel;
@@ -288,4 +288,4 @@ TEST(TrainDynamicsModel, ResponseToDefaultIrregularitiesIsInThePaperRangeAndSafe
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

@@ -3,10 +3,10 @@
 #include <memory>
 #include <string>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "dynamics_node/app/MakeDynamicsModel.hpp"
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
-#include "vehicle/WheelRailSetup.hpp"
+#include "dynamics_node/core/vehicle/WheelRailSetup.hpp"
 
 namespace railcosim::dynamics::test {
 

@@ -1,18 +1,17 @@
 // Wheel–rail force assembly: table + Hertz + creep, checked against direct Hertz (Johnson
 // 1985 §4.2) and Kalker's linear theory (Kalker 1990) on S1002 / 60E1 1:40.
-#include "contact/WheelRailContact.hpp"
+#include "dynamics_node/core/contact/WheelRailContact.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
-#include "contact/LinearCreep.hpp"
-#include "profiles/Rail60E1.hpp"
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/contact/LinearCreep.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
-using namespace railcosim::dynamics;
-using namespace railcosim::dynamics::contact;
+namespace railcosim::dynamics::contact {
 
 namespace {
 
@@ -133,3 +132,5 @@ TEST_F(WheelRailContactTest, FlangeContactPushesBack) {
   EXPECT_LT(L.force_N.y(), -0.5 * L.force_N.z());  // steep flange: lateral > half the vertical
   EXPECT_LT(L.force_N.y() + R.force_N.y(), 0.0);
 }
+
+}  // namespace railcosim::dynamics::contact

@@ -23,15 +23,14 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "VehicleTestSupport.hpp"
-#include "vehicle/EquilibriumSolver.hpp"
-#include "vehicle/FdJacobian.hpp"
-#include "vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/EquilibriumSolver.hpp"
+#include "dynamics_node/core/vehicle/FdJacobian.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
+#include "dynamics_node/tests/VehicleTestSupport.hpp"
 
-namespace railcosim::dynamics {
+namespace railcosim::dynamics::vehicle {
 namespace {
 
-using namespace vehicle;
 using Eigen::Vector3d;
 
 /// Largest real part of the low-frequency (hunting, < 20 Hz) eigenvalues at the speed.
@@ -194,4 +193,4 @@ TEST(WickensWheelset, CreepDependentCriticalSpeedIsRouthHurwitz) {
 }
 
 }  // namespace
-}  // namespace railcosim::dynamics
+}  // namespace railcosim::dynamics::vehicle

@@ -4,7 +4,7 @@ if(NOT TARGET CLI11::CLI11)
 endif()
 
 add_library(railcosim_tool_support STATIC CliParsing.cpp)
-target_include_directories(railcosim_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(railcosim_tool_support PUBLIC ${PROJECT_SOURCE_DIR})
 railcosim_warnings(railcosim_tool_support)
 
 add_executable(railcosim-contact ContactTool.cpp)

@@ -1,4 +1,4 @@
-#include "CliParsing.hpp"
+#include "dynamics_node/tools/CliParsing.hpp"
 
 #include <cmath>
 #include <cstdlib>

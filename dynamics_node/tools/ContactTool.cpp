@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "CliParsing.hpp"
-#include "contact/ContactGeometry.hpp"
-#include "contact/Fastsim.hpp"
-#include "contact/LinearCreep.hpp"
-#include "contact/ShenHedrickElkins.hpp"
-#include "profiles/ProfileCatalog.hpp"
+#include "dynamics_node/core/contact/ContactGeometry.hpp"
+#include "dynamics_node/core/contact/Fastsim.hpp"
+#include "dynamics_node/core/contact/LinearCreep.hpp"
+#include "dynamics_node/core/contact/ShenHedrickElkins.hpp"
+#include "dynamics_node/core/profiles/ProfileCatalog.hpp"
+#include "dynamics_node/tools/CliParsing.hpp"
 
 using namespace railcosim::dynamics;
 

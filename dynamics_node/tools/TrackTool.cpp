@@ -12,14 +12,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
+#include "dynamics_node/core/track/DiscreteSupportTrack.hpp"
+#include "dynamics_node/core/track/GermanSpectrum.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
+#include "dynamics_node/core/track/TrackReceptance.hpp"
+#include "dynamics_node/core/track/WelchPsd.hpp"
 #include "dynamics_node/io/IrregularityCsv.hpp"
-#include "track/ChinaBallastlessSpectrum.hpp"
-#include "track/DiscreteSupportTrack.hpp"
-#include "track/GermanSpectrum.hpp"
-#include "track/IrregularityGenerator.hpp"
-#include "track/MovingTrackSection.hpp"
-#include "track/TrackReceptance.hpp"
-#include "track/WelchPsd.hpp"
 
 using namespace railcosim::dynamics::track;
 using railcosim::dynamics::io::IrregularityCsv;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/CoupledModel.hpp"
+#include "common/core/CoupledModel.hpp"
 #include "examples/verification/VerificationSettings.hpp"
 
 namespace railcosim::verification {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "core/CoupledModel.hpp"
+#include "common/core/CoupledModel.hpp"
 #include "examples/verification/VerificationSettings.hpp"
 
 namespace railcosim::verification {

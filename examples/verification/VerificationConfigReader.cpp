@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "config/CaseDocument.hpp"
-#include "config/SharedCaseReader.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/SharedCaseReader.hpp"
 
 namespace railcosim::verification {
 namespace {

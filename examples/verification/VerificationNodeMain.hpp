@@ -6,9 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/ReportErrors.hpp"
-#include "app/SolverNodeMain.hpp"
-#include "config/CaseDocument.hpp"
+#include "common/app/ReportErrors.hpp"
+#include "common/app/SolverNodeMain.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "coupler_node/config/WholeCaseCheck.hpp"
 #include "examples/verification/VerificationConfigReader.hpp"
 
@@ -39,8 +39,8 @@ int runVerificationNode(int argc, char** argv, const std::string& description,
           const auto doc = config::CaseDocument::fromFile(check);
           factory(doc.text(), check);
           // The whole case, as coupler_node --check reads it (docs/case-format.md).
-          coupler::WholeCaseCheck::run(
-              doc, {coupler::WholeCaseCheck::kUnknown, coupler::WholeCaseCheck::kUnknown});
+          coupler::config::WholeCaseCheck::run(doc, {coupler::config::WholeCaseCheck::kUnknown,
+                                                     coupler::config::WholeCaseCheck::kUnknown});
           return 0;
         },
         app::kConfigErrorExit);

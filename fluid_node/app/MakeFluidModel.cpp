@@ -4,12 +4,13 @@
 
 namespace railcosim::fluid::app {
 
-std::unique_ptr<core::FluidModel> makeFluidModel(const railcosim::config::CaseDocument& doc) {
+std::unique_ptr<railcosim::core::FluidModel> makeFluidModel(
+    const railcosim::config::CaseDocument& doc) {
   return makeTunnelFluidModel(config::readFluidCase(doc));
 }
 
-std::unique_ptr<TunnelFluidModel> makeTunnelFluidModel(const config::FluidCase& fluidCase) {
-  return std::make_unique<TunnelFluidModel>(fluidCase.spec);
+std::unique_ptr<core::TunnelFluidModel> makeTunnelFluidModel(const config::FluidCase& fluidCase) {
+  return std::make_unique<core::TunnelFluidModel>(fluidCase.spec);
 }
 
 }  // namespace railcosim::fluid::app

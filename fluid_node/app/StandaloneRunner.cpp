@@ -7,15 +7,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/io/OpenCsv.hpp"
 #include "fluid_node/app/MakeFluidModel.hpp"
-#include "io/OpenCsv.hpp"
 
 namespace railcosim::fluid::app {
 namespace {
 
 using railcosim::io::openCsv;
 
-void writeLoads(std::ofstream& out, double t, const core::LoadSet& loads) {
+void writeLoads(std::ofstream& out, double t, const railcosim::core::LoadSet& loads) {
   out << t;
   for (const auto& l : loads) {
     for (int i = 0; i < 3; ++i) out << ',' << l.force[i] + 0.0;  // + 0.0: no "-0"
@@ -36,8 +36,8 @@ StandaloneResult runStandalone(const config::FluidCase& fc, const std::string& o
   const auto start = std::chrono::steady_clock::now();
   std::filesystem::create_directories(outDir);
   const std::filesystem::path dir(outDir);
-  std::unique_ptr<TunnelFluidModel> model = makeTunnelFluidModel(fc);
-  const FluidSpec& spec = fc.spec;
+  std::unique_ptr<core::TunnelFluidModel> model = makeTunnelFluidModel(fc);
+  const core::FluidSpec& spec = fc.spec;
 
   std::ofstream probes = openCsv(dir / "probes.csv");
   probes << "time_s";
@@ -54,7 +54,7 @@ StandaloneResult runStandalone(const config::FluidCase& fc, const std::string& o
   std::ofstream path = openCsv(dir / "train_path.csv");
   path << "time_s,nose_x_m,tail_x_m\n";
   std::ofstream xt = openCsv(dir / "pressure_xt.csv");
-  const TunnelFlowSolver* flow = model->flow();
+  const core::TunnelFlowSolver* flow = model->flow();
   std::vector<double> xs;
   if (flow) {
     const auto stride = static_cast<std::size_t>(
@@ -84,11 +84,11 @@ StandaloneResult runStandalone(const config::FluidCase& fc, const std::string& o
   };
 
   record(0.0);
-  const core::KinematicsSet nominal(spec.train.cars.size());  // no car-body motion
+  const railcosim::core::KinematicsSet nominal(spec.train.cars.size());  // no car-body motion
   const auto steps = static_cast<std::size_t>(std::llround(fc.t_end_s / fc.dt_s));
   for (std::size_t n = 0; n < steps; ++n) {
-    const core::StepInfo step{static_cast<std::uint32_t>(n), 0, static_cast<double>(n) * fc.dt_s,
-                              fc.dt_s};
+    const railcosim::core::StepInfo step{static_cast<std::uint32_t>(n), 0,
+                                         static_cast<double>(n) * fc.dt_s, fc.dt_s};
     model->saveCheckpoint();
     model->restoreCheckpoint();
     model->setInputs(nominal);

@@ -12,7 +12,7 @@ struct WaveDiagramSpec {
 
 /// The fluid node's view of a case: validated, immutable after reading.
 struct FluidCase {
-  fluid::FluidSpec spec;
+  core::FluidSpec spec;
   double t_end_s = 0.0;  ///< run.t_end_s
   double dt_s = 0.0;     ///< run.dt_s (coupling step)
   WaveDiagramSpec wave_diagram;

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "config/SharedCaseReader.hpp"
+#include "common/config/SharedCaseReader.hpp"
 #include "fluid_node/core/DefaultCoefficients.hpp"
 #include "fluid_node/core/PortalEntryGeometry.hpp"
 
@@ -19,11 +19,11 @@ using railcosim::config::ConfigNode;
 
 constexpr const char* kNode = "fluid_node";
 
-TrainSpec readTrain(const ConfigNode& root, const railcosim::config::TrainSection& shared) {
+core::TrainSpec readTrain(const ConfigNode& root, const railcosim::config::TrainSection& shared) {
   using railcosim::config::SharedCaseReader;
   const ConfigNode train = root.child("train");
   const std::string why = "the tunnel flow and loads depend on it";
-  TrainSpec t;
+  core::TrainSpec t;
   t.speed_m_s = SharedCaseReader::require(shared.speed_m_s, train, "speed_m_s", kNode, why);
   t.nose_start_x_m = shared.noseStartX_m;
   t.area_m2 = SharedCaseReader::require(shared.area_m2, train, "area_m2", kNode, why);
@@ -39,7 +39,7 @@ TrainSpec readTrain(const ConfigNode& root, const railcosim::config::TrainSectio
                                                           "skin_friction_coefficient", kNode, why);
   const std::vector<ConfigNode> cars = train.childList("cars", 1, 32);
   for (std::size_t k = 0; k < shared.cars.size(); ++k) {
-    CarSpec c;
+    core::CarSpec c;
     c.name = shared.cars[k].name;
     c.length_m = SharedCaseReader::require(shared.cars[k].length_m, cars[k], "length_m", kNode,
                                            "the train's outline in the tunnel");
@@ -48,8 +48,9 @@ TrainSpec readTrain(const ConfigNode& root, const railcosim::config::TrainSectio
   return t;
 }
 
-TunnelSpec toTunnel(const railcosim::config::TunnelSection& shared, PortalSpec* portal) {
-  TunnelSpec s;
+core::TunnelSpec toTunnel(const railcosim::config::TunnelSection& shared,
+                          core::PortalSpec* portal) {
+  core::TunnelSpec s;
   s.length_m = shared.length_m;
   s.area_m2 = shared.area_m2;
   s.perimeter_m = shared.perimeter_m;
@@ -70,11 +71,11 @@ void checkName(const ConfigNode& node, const std::string& name, std::set<std::st
 }
 
 /// `fluid.airshafts`: side branches of the tunnel to the open air (docs/fluid.md §1).
-void readAirshafts(const ConfigNode& fluid, FluidSpec* spec) {
+void readAirshafts(const ConfigNode& fluid, core::FluidSpec* spec) {
   if (!fluid.has("airshafts")) return;
   const double length = spec->tunnel.length_m;
   for (const ConfigNode& a : fluid.childList("airshafts", 0, 100)) {
-    AirshaftSpec s;
+    core::AirshaftSpec s;
     s.x_m = a.getDouble("x_m", Bounds::between(0.0, length));
     s.area_m2 = a.getDouble("area_m2", Bounds::aboveUpTo(0.0, spec->tunnel.area_m2));
     s.perimeter_m = a.getDouble("perimeter_m", Bounds::aboveUpTo(0.0, 500.0));
@@ -92,7 +93,7 @@ void readAirshafts(const ConfigNode& fluid, FluidSpec* spec) {
                         std::to_string(length) + "] m");
     }
     if (!spec->airshafts.empty()) {
-      const AirshaftSpec& prev = spec->airshafts.back();
+      const core::AirshaftSpec& prev = spec->airshafts.back();
       if (s.x_m - radius < prev.x_m + std::sqrt(prev.area_m2 / 3.14159265358979323846)) {
         a.fail("x_m", "value " + std::to_string(s.x_m) +
                           ": airshafts must be listed by increasing x_m and their openings "
@@ -104,13 +105,13 @@ void readAirshafts(const ConfigNode& fluid, FluidSpec* spec) {
   }
 }
 
-void readProbes(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
+void readProbes(const ConfigNode& fluid, core::FluidSpec* spec, bool tunnel) {
   const auto probes = fluid.optionalChild("probes");
   if (!probes) return;
   std::set<std::string> seen;
   if (probes->has("tunnel")) {
     for (const ConfigNode& p : probes->childList("tunnel", 0, 1000)) {
-      TunnelProbeSpec s;
+      core::TunnelProbeSpec s;
       s.name = p.getString("name");
       checkName(p, s.name, &seen);
       const double l = tunnel ? spec->tunnel.length_m : 1e5;
@@ -121,7 +122,7 @@ void readProbes(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
   }
   if (probes->has("train")) {
     for (const ConfigNode& p : probes->childList("train", 0, 1000)) {
-      TrainProbeSpec s;
+      core::TrainProbeSpec s;
       s.name = p.getString("name");
       checkName(p, s.name, &seen);
       const auto nCars = static_cast<std::int64_t>(spec->train.cars.size());
@@ -134,7 +135,7 @@ void readProbes(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
   }
   if (probes->has("shaft")) {
     for (const ConfigNode& p : probes->childList("shaft", 0, 1000)) {
-      ShaftProbeSpec s;
+      core::ShaftProbeSpec s;
       s.name = p.getString("name");
       checkName(p, s.name, &seen);
       if (spec->airshafts.empty()) {
@@ -150,7 +151,7 @@ void readProbes(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
   probes->finish();
 }
 
-CarAeroCoefficients readCoefficients(const ConfigNode& n, CarAeroCoefficients c) {
+core::CarAeroCoefficients readCoefficients(const ConfigNode& n, core::CarAeroCoefficients c) {
   const Bounds coeff = Bounds::between(-5.0, 5.0);
   c.drag_open = n.getDouble("drag_open", Bounds::between(0.0, 5.0), c.drag_open);
   c.lift_open = n.getDouble("lift_open", coeff, c.lift_open);
@@ -174,9 +175,9 @@ CarAeroCoefficients readCoefficients(const ConfigNode& n, CarAeroCoefficients c)
   return c;
 }
 
-void readLoads(const ConfigNode& fluid, FluidSpec* spec) {
+void readLoads(const ConfigNode& fluid, core::FluidSpec* spec) {
   const std::size_t n = spec->train.cars.size();
-  for (std::size_t k = 0; k < n; ++k) spec->loads.cars.push_back(defaultCoefficients(k, n));
+  for (std::size_t k = 0; k < n; ++k) spec->loads.cars.push_back(core::defaultCoefficients(k, n));
   const auto loads = fluid.optionalChild("loads");
   if (!loads) return;
   spec->loads.admittance_time_constant_s =
@@ -194,7 +195,7 @@ void readLoads(const ConfigNode& fluid, FluidSpec* spec) {
     }
   }
   if (const auto b = loads->optionalChild("buffeting")) {
-    BuffetingSpec& s = spec->loads.buffeting;
+    core::BuffetingSpec& s = spec->loads.buffeting;
     s.enabled = b->getBool("enabled");
     s.seed = static_cast<std::uint64_t>(b->getInt("seed", 0, INT64_MAX, 1));
     s.lift_rms = b->getDouble("lift_rms", Bounds::between(0.0, 1.0), s.lift_rms);
@@ -207,17 +208,17 @@ void readLoads(const ConfigNode& fluid, FluidSpec* spec) {
 }
 
 /// `fluid.model`: the environment fluid_node solves (openfoam belongs to openfoam_fluid_node).
-EnvironmentKind readModel(const ConfigNode& fluid) {
+core::EnvironmentKind readModel(const ConfigNode& fluid) {
   const std::string model = fluid.getEnum("model", {"tunnel1d", "open_air", "openfoam"});
   if (model == "openfoam") {
     fluid.fail("model",
                "'openfoam' is the model of openfoam_fluid_node, not of fluid_node "
                "(run_case.sh picks it without launch.fluid; docs/openfoam.md)");
   }
-  return model == "tunnel1d" ? EnvironmentKind::Tunnel1d : EnvironmentKind::OpenAir;
+  return model == "tunnel1d" ? core::EnvironmentKind::Tunnel1d : core::EnvironmentKind::OpenAir;
 }
 
-void readAtmosphere(const ConfigNode& atm, FluidSpec* spec) {
+void readAtmosphere(const ConfigNode& atm, core::FluidSpec* spec) {
   spec->atmosphere.pressure_pa =
       atm.getDouble("pressure_pa", Bounds::between(5e4, 1.2e5), spec->atmosphere.pressure_pa);
   spec->atmosphere.temperature_k =
@@ -226,7 +227,7 @@ void readAtmosphere(const ConfigNode& atm, FluidSpec* spec) {
 }
 
 /// Cell size (tunnel only), CFL number, limiter and time integrator.
-void readNumerics(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
+void readNumerics(const ConfigNode& fluid, core::FluidSpec* spec, bool tunnel) {
   if (tunnel) {
     spec->numerics.cell_size_m =
         fluid.getDouble("cell_size_m", Bounds::between(0.05, spec->tunnel.length_m / 8.0));
@@ -236,19 +237,21 @@ void readNumerics(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
   spec->numerics.cfl = fluid.getDouble("cfl", Bounds::aboveUpTo(0.0, 1.0), spec->numerics.cfl);
   const std::string limiter =
       fluid.getEnum("limiter", {"minmod", "van_leer", "monotonized_central"}, "van_leer");
-  spec->numerics.limiter = limiter == "minmod"     ? Limiter::Minmod
-                           : limiter == "van_leer" ? Limiter::VanLeer
-                                                   : Limiter::MonotonizedCentral;
+  spec->numerics.limiter = limiter == "minmod"     ? core::Limiter::Minmod
+                           : limiter == "van_leer" ? core::Limiter::VanLeer
+                                                   : core::Limiter::MonotonizedCentral;
   const std::string rk = fluid.getEnum("time_integrator", {"ssp_rk2", "ssp_rk3"}, "ssp_rk3");
-  spec->numerics.integrator = rk == "ssp_rk2" ? TimeIntegrator::SspRk2 : TimeIntegrator::SspRk3;
+  spec->numerics.integrator =
+      rk == "ssp_rk2" ? core::TimeIntegrator::SspRk2 : core::TimeIntegrator::SspRk3;
 }
 
 /// `fluid.portal_entry`; Howe's model needs the nose to start where the entry is not yet felt.
-void readPortalEntry(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
+void readPortalEntry(const ConfigNode& fluid, core::FluidSpec* spec, bool tunnel) {
   const std::string entry = fluid.getEnum("portal_entry", {"howe", "none"}, "howe");
-  spec->portal_entry = entry == "none" ? PortalEntryModel::None : PortalEntryModel::Howe;
-  if (tunnel && spec->portal_entry == PortalEntryModel::Howe) {
-    const double lead = PortalEntryGeometry::lead_m(spec->tunnel.area_m2);
+  spec->portal_entry =
+      entry == "none" ? core::PortalEntryModel::None : core::PortalEntryModel::Howe;
+  if (tunnel && spec->portal_entry == core::PortalEntryModel::Howe) {
+    const double lead = core::PortalEntryGeometry::lead_m(spec->tunnel.area_m2);
     if (spec->train.nose_start_x_m > -lead) {
       std::ostringstream os;
       os << "howe (the default) needs the nose to start at least " << std::fixed
@@ -260,10 +263,10 @@ void readPortalEntry(const ConfigNode& fluid, FluidSpec* spec, bool tunnel) {
   }
 }
 
-void readWallFriction(const ConfigNode& wf, FluidSpec* spec) {
+void readWallFriction(const ConfigNode& wf, core::FluidSpec* spec) {
   const std::string unsteady = wf.getEnum("unsteady", {"vardy_brown", "none"}, "vardy_brown");
-  spec->wall_friction.unsteady =
-      unsteady == "none" ? UnsteadyFrictionModel::None : UnsteadyFrictionModel::VardyBrown;
+  spec->wall_friction.unsteady = unsteady == "none" ? core::UnsteadyFrictionModel::None
+                                                    : core::UnsteadyFrictionModel::VardyBrown;
   spec->wall_friction.reynolds_number =
       wf.getDouble("reynolds_number", Bounds::between(1e4, 1e9), 0.0);
   wf.finish();
@@ -278,11 +281,11 @@ FluidCase readFluidCase(const railcosim::config::CaseDocument& doc) {
   fc.t_end_s = shared.run.t_end_s;
   fc.dt_s = shared.run.dt_s;
 
-  FluidSpec& spec = fc.spec;
+  core::FluidSpec& spec = fc.spec;
   const ConfigNode fluid = root.child("fluid");
   spec.train = readTrain(root, shared.train);
   spec.environment = readModel(fluid);
-  const bool tunnel = spec.environment == EnvironmentKind::Tunnel1d;
+  const bool tunnel = spec.environment == core::EnvironmentKind::Tunnel1d;
   if (tunnel && !shared.tunnel) {
     root.fail("tunnel",
               "missing required key 'tunnel' (fluid_node needs it for fluid.model "

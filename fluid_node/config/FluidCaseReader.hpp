@@ -1,6 +1,6 @@
 #pragma once
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "fluid_node/config/FluidCase.hpp"
 
 namespace railcosim::fluid::config {

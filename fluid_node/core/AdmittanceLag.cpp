@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 double AdmittanceLag::update(double g, double dt) {
   if (tau_s_ <= 0.0 || dt <= 0.0) {
@@ -16,4 +16,4 @@ double AdmittanceLag::update(double g, double dt) {
   return output_;
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -1,6 +1,6 @@
 #pragma once
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// First-order lag τ dF/dt = g(t) − F of a quasi-steady load g, integrated exactly for g
 /// linear over each step (first-order hold), so the result does not depend on the step size
@@ -30,4 +30,4 @@ class AdmittanceLag {
   double lastInput_ = 0.0;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

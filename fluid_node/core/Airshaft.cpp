@@ -6,7 +6,7 @@
 
 #include "fluid_node/core/WallFriction.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 Airshaft::Airshaft(const AirshaftSpec& spec, const Atmosphere& atmosphere, double cellSize_m,
                    std::size_t cellCount)
@@ -146,4 +146,4 @@ double Airshaft::relaxationTime_s(double tunnelArea_m2) const {
   return 2.0 * tunnelArea_m2 * effectiveLength_ / (spec_.area_m2 * soundSpeed_);
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

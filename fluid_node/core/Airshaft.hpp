@@ -5,7 +5,7 @@
 
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// The plane waves in an airshaft at the end of each sub-step, oldest first (kept for one return
 /// time 2 L_eff / c): up_pa the wave f leaving the foot upwards, down_pa the wave G leaving the
@@ -83,4 +83,4 @@ class Airshaft {
   std::vector<double> weights_;  // overlap of the opening with cells firstCell_..., sum 1
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

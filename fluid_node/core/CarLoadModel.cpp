@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 CarLoadModel::CarLoadModel(const CarAeroCoefficients& coefficients, double referenceArea_m2)
     : c_(coefficients), area_m2_(referenceArea_m2) {}
 
 CarLoadModel::Forces CarLoadModel::quasiSteady(const CarFlowSample& flow, double trainSpeed,
                                                double airDensity,
-                                               const core::BodyMotion& motion) const {
+                                               const railcosim::core::BodyMotion& motion) const {
   const double w = flow.inside_fraction;
   const double xDot = motion.vel[0];
   const double speedOpen = trainSpeed + xDot;
@@ -42,12 +42,12 @@ CarLoadModel::Forces CarLoadModel::quasiSteady(const CarFlowSample& flow, double
   return f;
 }
 
-core::BodyLoad CarLoadModel::assemble(double fx, double fy, double fz) const {
-  core::BodyLoad load;
+railcosim::core::BodyLoad CarLoadModel::assemble(double fx, double fy, double fz) const {
+  railcosim::core::BodyLoad load;
   load.force = {fx, fy, fz};
   load.moment = {-c_.pressure_centre_z_m * fy, -c_.pressure_centre_x_m * fz + c_.drag_height_m * fx,
                  c_.pressure_centre_x_m * fy};
   return load;
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -1,10 +1,10 @@
 #pragma once
 
-#include "core/BodyMotion.hpp"
+#include "common/core/BodyMotion.hpp"
 #include "fluid_node/core/FluidSpec.hpp"
 #include "fluid_node/core/TunnelFlowSolver.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Quasi-steady aerodynamic loads of one car (design §5; Baker 2010, "The flow around high speed
 /// trains", JWEIA 98: F = ½ρV²A·C(angles)). Track frame: x forward, y left, z up.
@@ -32,9 +32,9 @@ class CarLoadModel {
     double air_speed_m_s = 0.0;
   };
   Forces quasiSteady(const CarFlowSample& flow, double trainSpeed_m_s, double airDensity_kg_m3,
-                     const core::BodyMotion& motion) const;
+                     const railcosim::core::BodyMotion& motion) const;
   /// Load on the car from the (lagged) forces: moments about the CG.
-  core::BodyLoad assemble(double fx, double fy, double fz) const;
+  railcosim::core::BodyLoad assemble(double fx, double fy, double fz) const;
 
   const CarAeroCoefficients& coefficients() const { return c_; }
 
@@ -43,4 +43,4 @@ class CarLoadModel {
   double area_m2_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

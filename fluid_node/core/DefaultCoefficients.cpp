@@ -1,6 +1,6 @@
 #include "fluid_node/core/DefaultCoefficients.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 CarAeroCoefficients defaultCoefficients(std::size_t k, std::size_t n) {
   CarAeroCoefficients c;
@@ -31,4 +31,4 @@ CarAeroCoefficients defaultCoefficients(std::size_t k, std::size_t n) {
   return c;
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

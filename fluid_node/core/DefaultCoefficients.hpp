@@ -4,7 +4,7 @@
 
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Default quasi-steady coefficients of car k of n (0 = head car), for a CRH3/ICE3-class
 /// streamlined train in still air. Each value and its source is listed in docs/fluid.md; the
@@ -12,4 +12,4 @@ namespace railcosim::fluid {
 /// Figs. 13–14; references.md "Quasi-steady loads").
 CarAeroCoefficients defaultCoefficients(std::size_t k, std::size_t n);
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

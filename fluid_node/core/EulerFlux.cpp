@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 double totalEnergy(const Primitive& w, double gamma) {
@@ -51,4 +51,4 @@ double wallPressure(const Primitive& w, double gamma) {
   return w.p + w.rho * (sl - w.u) * (-w.u);
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

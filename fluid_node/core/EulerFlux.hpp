@@ -1,6 +1,6 @@
 #pragma once
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Primitive state of the 1D Euler equations.
 struct Primitive {
@@ -27,4 +27,4 @@ Flux hllcFlux(const Primitive& left, const Primitive& right, double gamma);
 /// Pressure of the HLLC star region for a solid wall (right state = mirror of left).
 double wallPressure(const Primitive& inner, double gamma);
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

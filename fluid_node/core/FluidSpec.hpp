@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Which aerodynamic environment the fluid node models.
 enum class EnvironmentKind {
@@ -197,4 +197,4 @@ struct FluidSpec {
   double start_time_s = 0.0;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

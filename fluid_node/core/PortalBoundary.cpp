@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kNewtonIterations = 30;
@@ -104,4 +104,4 @@ Primitive PortalBoundary::faceState(const Primitive& in, double phi, double airF
   return {g * pb / (cb * cb), 0.0, pb};
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -3,7 +3,7 @@
 #include "fluid_node/core/EulerFlux.hpp"
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Open tunnel end as a characteristic boundary condition.
 ///
@@ -59,4 +59,4 @@ class PortalBoundary {
   mutable double trainFlux_ = 0.0;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -182,4 +182,4 @@ double PortalEntryGeometry::perimeter(double s, const Blend& b) const {
   return a <= 0.0 ? 0.0 : perimeter_m_ * std::sqrt(a / area_m2_);
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

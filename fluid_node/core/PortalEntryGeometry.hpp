@@ -4,7 +4,7 @@
 
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// The train's area law as the tunnel air feels it while the nose or the tail passes a portal:
 /// Howe's three-dimensional entry in a quasi-1D tunnel (docs/fluid.md §1 "Portal entry").
@@ -87,4 +87,4 @@ class PortalEntryGeometry {
   Rise tail_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -5,7 +5,7 @@
 
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Limited slope from the backward and forward differences (TVD limiters, Toro §13.8;
 /// van Leer 1974; monotonized central: van Leer 1977).
@@ -25,4 +25,4 @@ inline double limitedSlope(Limiter limiter, double back, double fwd) {
   return 0.0;
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 double sigma(double eta) {
@@ -62,4 +62,4 @@ double TrainGeometry::tailFraction(double s) const {
   return 1.0 - sigma(clamp01((length_m_ - s) / tail_m_));
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -2,7 +2,7 @@
 
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Cross-section law of the train along its length, with exact integrals so that the
 /// finite-volume cell areas and their time derivatives are mutually consistent.
@@ -35,4 +35,4 @@ class TrainGeometry {
   double length_m_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

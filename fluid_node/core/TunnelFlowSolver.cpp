@@ -7,7 +7,7 @@
 
 #include "fluid_node/core/SlopeLimiter.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 /// Two-point Gauss mean of f over [a, b].
@@ -602,4 +602,4 @@ double TunnelFlowSolver::totalEnergy_j() const {
   return e * dx_;
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

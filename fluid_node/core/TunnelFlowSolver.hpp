@@ -13,7 +13,7 @@
 #include "fluid_node/core/TrainGeometry.hpp"
 #include "fluid_node/core/UnsteadyFriction.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// What bounds the duct at each end.
 enum class BoundaryKind {
@@ -184,4 +184,4 @@ class TunnelFlowSolver {
   Conserved q0_, q1_, rhs_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -7,7 +7,7 @@
 
 #include "fluid_node/core/WallFriction.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 FlowSolverSettings flowSettings(const FluidSpec& spec) {
@@ -53,7 +53,7 @@ TunnelFluidModel::TunnelFluidModel(const FluidSpec& spec)
   state_.cars.assign(nCars, CarState{AdmittanceLag(spec.loads.admittance_time_constant_s),
                                      AdmittanceLag(spec.loads.admittance_time_constant_s)});
   state_.time_s = spec.start_time_s;
-  inputs_.assign(nCars, core::BodyMotion{});
+  inputs_.assign(nCars, railcosim::core::BodyMotion{});
   evaluateLoads(0.0, 0);
   saveCheckpoint();
   refreshChannels();  // the initial state's channels (protocol: published before READY)
@@ -63,14 +63,15 @@ double TunnelFluidModel::noseX_m(double t) const {
   return spec_.train.nose_start_x_m + spec_.train.speed_m_s * t;
 }
 
-void TunnelFluidModel::setInputs(const core::KinematicsSet& input) {
+void TunnelFluidModel::setInputs(const railcosim::core::KinematicsSet& input) {
   if (input.size() != inputs_.size()) {
     std::ostringstream os;
     os << "fluid model: kinematics for " << input.size() << " bodies received, the case has "
        << inputs_.size() << " cars";
     throw std::invalid_argument(os.str());
   }
-  if (!core::allFinite(input)) throw std::invalid_argument("fluid model: non-finite kinematics");
+  if (!railcosim::core::allFinite(input))
+    throw std::invalid_argument("fluid model: non-finite kinematics");
   inputs_ = input;
 }
 
@@ -85,7 +86,7 @@ void TunnelFluidModel::restoreCheckpoint() {
   if (flow_ && flowCheckpoint_) flow_->setState(*flowCheckpoint_);
 }
 
-void TunnelFluidModel::advance(const core::StepInfo& step) {
+void TunnelFluidModel::advance(const railcosim::core::StepInfo& step) {
   if (std::fabs(step.t_s - state_.time_s) > 1e-9 * std::max(1.0, std::fabs(step.t_s))) {
     std::ostringstream os;
     os << "fluid model: step " << step.step << " starts at t = " << step.t_s
@@ -185,7 +186,7 @@ std::vector<std::string> TunnelFluidModel::probeNames() const {
   return names;
 }
 
-void TunnelFluidModel::acceptStep(const core::StepInfo& step) {
+void TunnelFluidModel::acceptStep(const railcosim::core::StepInfo& step) {
   (void)step;
   refreshChannels();
 }
@@ -198,8 +199,8 @@ void TunnelFluidModel::refreshChannels() {
   }
 }
 
-std::vector<core::ChannelInfo> TunnelFluidModel::channelCatalog() const {
-  std::vector<core::ChannelInfo> cat;
+std::vector<railcosim::core::ChannelInfo> TunnelFluidModel::channelCatalog() const {
+  std::vector<railcosim::core::ChannelInfo> cat;
   for (const auto& name : probeNames()) cat.push_back({name + "_p_pa", "Pa"});
   for (const auto& car : spec_.train.cars) {
     for (const char* axis : {"fx", "fy", "fz"}) cat.push_back({car.name + "_" + axis + "_n", "N"});
@@ -210,7 +211,7 @@ std::vector<core::ChannelInfo> TunnelFluidModel::channelCatalog() const {
   return cat;
 }
 
-void TunnelFluidModel::saveState(core::StateWriter& out) const {
+void TunnelFluidModel::saveState(railcosim::core::StateWriter& out) const {
   out.put("fluid.t_s", state_.time_s);
   std::vector<double> lags;
   for (const CarState& c : state_.cars) {
@@ -219,8 +220,8 @@ void TunnelFluidModel::saveState(core::StateWriter& out) const {
   }
   out.put("fluid.lags", lags);
   out.put("fluid.buffeting", std::vector<double>{state_.buffeting.lift, state_.buffeting.side});
-  out.put("fluid.loads", core::flatten(state_.loads));
-  out.put("fluid.inputs", core::flatten(inputs_));
+  out.put("fluid.loads", railcosim::core::flatten(state_.loads));
+  out.put("fluid.inputs", railcosim::core::flatten(inputs_));
   out.put("fluid.channels", channels_);
   out.putInteger("fluid.tunnel_flow", flow_ ? 1 : 0);
   if (!flow_) return;
@@ -241,7 +242,7 @@ void TunnelFluidModel::saveState(core::StateWriter& out) const {
   out.putInteger("flow.substeps", static_cast<std::int64_t>(f.substeps));
 }
 
-void TunnelFluidModel::restoreState(core::StateReader& in) {
+void TunnelFluidModel::restoreState(railcosim::core::StateReader& in) {
   const std::size_t n = state_.cars.size();
   state_.time_s = in.number("fluid.t_s");
   const std::vector<double> lags = in.numbers("fluid.lags", static_cast<long>(4 * n));
@@ -252,10 +253,10 @@ void TunnelFluidModel::restoreState(core::StateReader& in) {
   const std::vector<double> b = in.numbers("fluid.buffeting", 2);
   state_.buffeting.lift = b[0];
   state_.buffeting.side = b[1];
-  state_.loads =
-      core::toLoads(in.vector("fluid.loads", static_cast<long>(n * core::kLoadsPerBody)));
-  inputs_ = core::toKinematics(
-      in.vector("fluid.inputs", static_cast<long>(n * core::kKinematicsPerBody)));
+  state_.loads = railcosim::core::toLoads(
+      in.vector("fluid.loads", static_cast<long>(n * railcosim::core::kLoadsPerBody)));
+  inputs_ = railcosim::core::toKinematics(
+      in.vector("fluid.inputs", static_cast<long>(n * railcosim::core::kKinematicsPerBody)));
   channels_ = in.numbers("fluid.channels", static_cast<long>(channels_.size()));
   if ((in.integer("fluid.tunnel_flow") != 0) != flow_.has_value()) {
     in.fail("saved with another fluid environment (tunnel flow on/off)");
@@ -285,4 +286,4 @@ void TunnelFluidModel::restoreState(core::StateReader& in) {
   saveCheckpoint();
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
-#include "core/CoupledModel.hpp"
+#include "common/core/CoupledModel.hpp"
 #include "fluid_node/core/AdmittanceLag.hpp"
 #include "fluid_node/core/CarLoadModel.hpp"
 #include "fluid_node/core/FluidSpec.hpp"
 #include "fluid_node/core/TunnelFlowSolver.hpp"
 #include "fluid_node/core/WakeBuffeting.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// The fluid role of the coupling: the train's tunnel flow (or open air) and the quasi-steady
 /// loads of every car, driven by the applied car-body kinematics.
@@ -22,21 +22,21 @@ namespace railcosim::fluid {
 /// kinematics last set. Loads: force [N] in the track frame on each car body, moment [N·m] about
 /// its centre of gravity. Channels: gauge pressure of every probe [Pa], then the six loads of
 /// every car.
-class TunnelFluidModel final : public core::FluidModel {
+class TunnelFluidModel final : public railcosim::core::FluidModel {
  public:
   explicit TunnelFluidModel(const FluidSpec& spec);
 
-  void setInputs(const core::KinematicsSet& input) override;
-  void advance(const core::StepInfo& step) override;
-  core::LoadSet outputs() const override { return state_.loads; }
+  void setInputs(const railcosim::core::KinematicsSet& input) override;
+  void advance(const railcosim::core::StepInfo& step) override;
+  railcosim::core::LoadSet outputs() const override { return state_.loads; }
   void saveCheckpoint() override;
   void restoreCheckpoint() override;
   /// Restart: the tunnel flow state, the load lags, the buffeting processes, loads, inputs and
   /// channels of the accepted step.
-  void saveState(core::StateWriter& out) const override;
-  void restoreState(core::StateReader& in) override;
-  void acceptStep(const core::StepInfo& step) override;
-  std::vector<core::ChannelInfo> channelCatalog() const override;
+  void saveState(railcosim::core::StateWriter& out) const override;
+  void restoreState(railcosim::core::StateReader& in) override;
+  void acceptStep(const railcosim::core::StepInfo& step) override;
+  std::vector<railcosim::core::ChannelInfo> channelCatalog() const override;
   std::vector<double> channelValues() const override { return channels_; }
 
   double time_s() const { return state_.time_s; }
@@ -62,7 +62,7 @@ class TunnelFluidModel final : public core::FluidModel {
   struct State {
     std::vector<CarState> cars;
     WakeBuffeting::State buffeting;
-    core::LoadSet loads;
+    railcosim::core::LoadSet loads;
     double time_s = 0.0;
   };
 
@@ -76,7 +76,7 @@ class TunnelFluidModel final : public core::FluidModel {
   std::optional<TunnelFlowSolver> flow_;
   std::vector<CarLoadModel> carModels_;
   WakeBuffeting buffeting_;
-  core::KinematicsSet inputs_;
+  railcosim::core::KinematicsSet inputs_;
   State state_;
   State checkpoint_;
   std::optional<TunnelFlowSolver::State> flowCheckpoint_;
@@ -90,4 +90,4 @@ class TunnelFluidModel final : public core::FluidModel {
   std::vector<double> channels_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -89,4 +89,4 @@ double UnsteadyFriction::shearStressOfCell(const double* z, std::size_t i, std::
   return 4.0 * mu / diameter_m_ * s;
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Frequency-dependent (unsteady) wall shear of turbulent duct flow after Zielke (1968) with the
 /// turbulent weighting function of Vardy & Brown (2003, J. Sound Vib. 259(5), smooth walls):
@@ -58,4 +58,4 @@ class UnsteadyFriction {
   std::vector<double> decay_, gain_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

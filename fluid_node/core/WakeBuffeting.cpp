@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -38,4 +38,4 @@ WakeBuffeting::State WakeBuffeting::advance(const State& s, std::uint64_t step, 
   return {a * s.lift + b * gaussian(step, 0), a * s.side + b * gaussian(step, 1)};
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -4,7 +4,7 @@
 
 #include "fluid_node/core/FluidSpec.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 /// Seeded random wake buffeting of the tail car: two independent Ornstein–Uhlenbeck processes
 /// (unit variance, corner frequency f_c = St·V/h) scale the lift and side-force coefficient
@@ -31,4 +31,4 @@ class WakeBuffeting {
   BuffetingSpec spec_;
 };
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 
 double fullyRoughDarcyFactor(double roughness_m, double hydraulicDiameter_m) {
   if (roughness_m <= 0.0) return 0.0;
@@ -13,4 +13,4 @@ double fullyRoughDarcyFactor(double roughness_m, double hydraulicDiameter_m) {
   return 1.0 / (inv * inv);
 }
 
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

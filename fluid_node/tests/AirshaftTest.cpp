@@ -17,7 +17,7 @@
 
 #include "fluid_node/core/TunnelFlowSolver.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -188,4 +188,4 @@ TEST(AirshaftTest, RedoFromCheckpointIsBitIdentical) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

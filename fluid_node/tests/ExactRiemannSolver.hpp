@@ -11,7 +11,7 @@ namespace railcosim::fluid::test {
 /// pressure function §4.3.1, Newton iteration §4.3.2, sampling §4.5). Test reference only.
 class ExactRiemannSolver {
  public:
-  ExactRiemannSolver(const Primitive& left, const Primitive& right, double gamma)
+  ExactRiemannSolver(const core::Primitive& left, const core::Primitive& right, double gamma)
       : l_(left),
         r_(right),
         g_(gamma),
@@ -40,7 +40,7 @@ class ExactRiemannSolver {
   double uStar() const { return uStar_; }
 
   /// State at x/t = xi.
-  Primitive sample(double xi) const {
+  core::Primitive sample(double xi) const {
     const double g = g_;
     if (xi <= uStar_) {
       if (pStar_ > l_.p) {  // left shock
@@ -81,7 +81,7 @@ class ExactRiemannSolver {
   }
 
  private:
-  double pressureFunction(double p, const Primitive& k, double ck, double* deriv) const {
+  double pressureFunction(double p, const core::Primitive& k, double ck, double* deriv) const {
     const double g = g_;
     if (p > k.p) {
       const double a = 2 / ((g + 1) * k.rho);
@@ -95,7 +95,7 @@ class ExactRiemannSolver {
     return 2 * ck / (g - 1) * (std::pow(ratio, (g - 1) / (2 * g)) - 1);
   }
 
-  Primitive l_, r_;
+  core::Primitive l_, r_;
   double g_, cl_, cr_;
   double pStar_ = 0.0, uStar_ = 0.0;
 };

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "config/CaseOverrides.hpp"
+#include "common/config/CaseOverrides.hpp"
 
 namespace railcosim::fluid::config {
 namespace {
@@ -90,11 +90,12 @@ TEST(FluidCaseReaderTest, AirshaftsAreReadAndChecked) {
 }
 
 TEST(FluidCaseReaderTest, WallFrictionDefaultsToVardyBrownAndIsChecked) {
-  EXPECT_EQ(readText(paperText()).spec.wall_friction.unsteady, UnsteadyFrictionModel::VardyBrown);
+  EXPECT_EQ(readText(paperText()).spec.wall_friction.unsteady,
+            core::UnsteadyFrictionModel::VardyBrown);
   const std::string probes = "  probes:\n";
   const FluidCase off =
       readText(replaced(paperText(), probes, "  wall_friction: {unsteady: none}\n" + probes));
-  EXPECT_EQ(off.spec.wall_friction.unsteady, UnsteadyFrictionModel::None);
+  EXPECT_EQ(off.spec.wall_friction.unsteady, core::UnsteadyFrictionModel::None);
   const std::string bad =
       errorOf(replaced(paperText(), probes, "  wall_friction: {unsteady: zielke}\n" + probes));
   EXPECT_NE(bad.find("fluid.wall_friction.unsteady"), std::string::npos) << bad;
@@ -108,12 +109,12 @@ TEST(FluidCaseReaderTest, WallFrictionDefaultsToVardyBrownAndIsChecked) {
 }
 
 TEST(FluidCaseReaderTest, PortalEntryDefaultsToHoweAndIsChecked) {
-  EXPECT_EQ(readText(paperText()).spec.portal_entry, PortalEntryModel::Howe);
+  EXPECT_EQ(readText(paperText()).spec.portal_entry, core::PortalEntryModel::Howe);
   const std::string probes = "  probes:\n";
   const FluidCase off = readText(replaced(paperText(), probes, "  portal_entry: none\n" + probes));
-  EXPECT_EQ(off.spec.portal_entry, PortalEntryModel::None);
+  EXPECT_EQ(off.spec.portal_entry, core::PortalEntryModel::None);
   const FluidCase on = readText(replaced(paperText(), probes, "  portal_entry: howe\n" + probes));
-  EXPECT_EQ(on.spec.portal_entry, PortalEntryModel::Howe);
+  EXPECT_EQ(on.spec.portal_entry, core::PortalEntryModel::Howe);
   const std::string bad =
       errorOf(replaced(paperText(), probes, "  portal_entry: flared\n" + probes));
   EXPECT_NE(bad.find("fluid.portal_entry"), std::string::npos) << bad;
@@ -133,7 +134,7 @@ TEST(FluidCaseReaderTest, PortalEntryDefaultsToHoweAndIsChecked) {
 TEST(FluidCaseReaderTest, ReadsThePaperCase) {
   const FluidCase fc = readText(paperText());
   EXPECT_DOUBLE_EQ(fc.dt_s, 0.001);
-  EXPECT_EQ(fc.spec.environment, EnvironmentKind::Tunnel1d);
+  EXPECT_EQ(fc.spec.environment, core::EnvironmentKind::Tunnel1d);
   EXPECT_DOUBLE_EQ(fc.spec.train.speed_m_s, 100.0);
   ASSERT_EQ(fc.spec.train.cars.size(), 3u);
   EXPECT_EQ(fc.spec.train.cars[2].name, "tail");
@@ -161,12 +162,12 @@ TEST(FluidCaseReaderTest, OpenAirNeedsNoTunnel) {
   text = text.substr(0, text.find("tunnel:\n")) + text.substr(text.find("fluid:\n"));
   text = replaced(text, "model: tunnel1d", "model: open_air");
   const FluidCase fc = readText(text);
-  EXPECT_EQ(fc.spec.environment, EnvironmentKind::OpenAir);
+  EXPECT_EQ(fc.spec.environment, core::EnvironmentKind::OpenAir);
   // Airshafts without a tunnel are an error naming the key, not silently dropped.
-  const std::string shafts = errorOf(replaced(
-      text, "  probes:\n",
-      "  airshafts:\n    - {x_m: 200.0, area_m2: 5.94, perimeter_m: 8.64, length_m: 25.0, "
-      "roughness_m: 0.003}\n  probes:\n"));
+  const std::string shafts = errorOf(
+      replaced(text, "  probes:\n",
+               "  airshafts:\n    - {x_m: 200.0, area_m2: 5.94, perimeter_m: 8.64, length_m: 25.0, "
+               "roughness_m: 0.003}\n  probes:\n"));
   EXPECT_NE(shafts.find("fluid.airshafts"), std::string::npos) << shafts;
   EXPECT_NE(shafts.find("tunnel"), std::string::npos) << shafts;
 }

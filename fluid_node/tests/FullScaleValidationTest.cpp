@@ -20,11 +20,11 @@
 #include <utility>
 #include <vector>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "fluid_node/app/StandaloneRunner.hpp"
 #include "fluid_node/config/FluidCaseReader.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::app {
 namespace {
 
 const std::string kSource = RAILCOSIM_SOURCE_DIR;
@@ -463,4 +463,4 @@ TEST(FullScaleValidationTest, StantonSingleLocomotive) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::app

@@ -10,7 +10,7 @@
 
 #include "fluid_node/core/TrainGeometry.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 TrainSpec mk1Train() {  // Patchway Mk I consist (docs/fluid.md §7): blunt 2 m nose, 1 m tail
@@ -102,4 +102,4 @@ TEST(PortalEntryGeometryTest, AreaVolumeAndRatesAreConsistent) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

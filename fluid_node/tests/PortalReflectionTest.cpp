@@ -13,7 +13,7 @@
 
 #include "fluid_node/core/TunnelFlowSolver.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -125,4 +125,4 @@ TEST(PortalReflectionTest, RadiatingEndFollowsItsImpedanceAndLevineSchwinger) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

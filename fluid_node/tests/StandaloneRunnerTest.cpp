@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "config/CaseDocument.hpp"
-#include "config/CaseOverrides.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseOverrides.hpp"
 #include "fluid_node/config/FluidCaseReader.hpp"
 
 namespace railcosim::fluid::app {

@@ -10,7 +10,7 @@
 
 #include "fluid_node/tests/ExactRiemannSolver.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -200,4 +200,4 @@ TEST(TunnelFlowSolverTest, ClosedTubeConservesMassAndEnergy) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

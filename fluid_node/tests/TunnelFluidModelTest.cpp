@@ -10,10 +10,10 @@
 #include <cstring>
 #include <vector>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "fluid_node/config/FluidCaseReader.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -23,11 +23,11 @@ config::FluidCase paperCase() {
       std::string(RAILCOSIM_SOURCE_DIR) + "/cases/paper/base.yaml"));
 }
 
-core::StepInfo stepAt(std::uint32_t n, double dt) {
+railcosim::core::StepInfo stepAt(std::uint32_t n, double dt) {
   return {n, 0, static_cast<double>(n) * dt, dt};
 }
 
-bool sameBits(const core::LoadSet& a, const core::LoadSet& b) {
+bool sameBits(const railcosim::core::LoadSet& a, const railcosim::core::LoadSet& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t k = 0; k < a.size(); ++k) {
     if (std::memcmp(a[k].force.data(), b[k].force.data(), 3 * sizeof(double)) != 0) return false;
@@ -36,8 +36,8 @@ bool sameBits(const core::LoadSet& a, const core::LoadSet& b) {
   return true;
 }
 
-core::KinematicsSet wobble(std::size_t cars, double t, double amplitude) {
-  core::KinematicsSet k(cars);
+railcosim::core::KinematicsSet wobble(std::size_t cars, double t, double amplitude) {
+  railcosim::core::KinematicsSet k(cars);
   for (std::size_t c = 0; c < cars; ++c) {
     const double ph = 1.3 * static_cast<double>(c);
     for (int d = 0; d < 6; ++d) {
@@ -60,16 +60,16 @@ TEST(TunnelFluidModelTest, RedoFromCheckpointIsBitIdentical) {
   const std::size_t cars = fc.spec.train.cars.size();
   const double dt = fc.dt_s;
   for (std::uint32_t n = 0; n < 300; ++n) {
-    const core::StepInfo step = stepAt(n, dt);
+    const railcosim::core::StepInfo step = stepAt(n, dt);
     model.saveCheckpoint();
-    core::LoadSet first;
+    railcosim::core::LoadSet first;
     for (int k = 0; k < 3; ++k) {  // sub-iterations with changing kinematics
       model.restoreCheckpoint();
       model.setInputs(wobble(cars, step.endTime(), 0.01 * (k + 1)));
       model.advance(step);
       if (k == 0) first = model.outputs();
     }
-    const core::LoadSet last = model.outputs();
+    const railcosim::core::LoadSet last = model.outputs();
     if (n == 150) {
       EXPECT_FALSE(sameBits(first, last)) << "different kinematics must change the loads";
     }
@@ -82,7 +82,7 @@ TEST(TunnelFluidModelTest, RedoFromCheckpointIsBitIdentical) {
   // A second model fed the final iterate only reproduces the same history bit for bit.
   TunnelFluidModel fresh(fc.spec);
   for (std::uint32_t n = 0; n < 300; ++n) {
-    const core::StepInfo step = stepAt(n, dt);
+    const railcosim::core::StepInfo step = stepAt(n, dt);
     fresh.saveCheckpoint();
     fresh.setInputs(wobble(cars, step.endTime(), 0.03));
     fresh.advance(step);
@@ -95,16 +95,16 @@ TEST(TunnelFluidModelTest, RedoFromCheckpointIsBitIdentical) {
 
 struct Passage {
   std::vector<double> t;
-  std::vector<core::LoadSet> loads;
+  std::vector<railcosim::core::LoadSet> loads;
 };
 
 Passage runNominal(const config::FluidCase& fc, double tEnd) {
   TunnelFluidModel model(fc.spec);
   Passage p;
-  const core::KinematicsSet still(fc.spec.train.cars.size());
+  const railcosim::core::KinematicsSet still(fc.spec.train.cars.size());
   const auto steps = static_cast<std::uint32_t>(std::llround(tEnd / fc.dt_s));
   for (std::uint32_t n = 0; n < steps; ++n) {
-    const core::StepInfo step = stepAt(n, fc.dt_s);
+    const railcosim::core::StepInfo step = stepAt(n, fc.dt_s);
     model.setInputs(still);
     model.advance(step);
     p.t.push_back(step.endTime());
@@ -248,11 +248,11 @@ TEST(TunnelFluidModelTest, HeaveOscillationIsAerodynamicallyDamped) {
     const int perCycle = static_cast<int>(std::lround(1.0 / (f * dt)));
     for (int n = 0; n < 3 * perCycle; ++n) {
       const double t = (n + 1) * dt;
-      core::BodyMotion heave;
+      railcosim::core::BodyMotion heave;
       heave.pos[2] = z0 * std::sin(w * t);
       heave.vel[2] = z0 * w * std::cos(w * t);
       heave.acc[2] = -z0 * w * w * std::sin(w * t);
-      core::KinematicsSet k{heave};
+      railcosim::core::KinematicsSet k{heave};
       k.resize(cars);
       model.saveCheckpoint();
       model.setInputs(k);
@@ -284,4 +284,4 @@ TEST(TunnelFluidModelTest, HeaveOscillationIsAerodynamicallyDamped) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -10,7 +10,7 @@
 
 #include "fluid_node/core/TunnelFlowSolver.hpp"
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 TrainSpec streamlinedTrain(double speed, double x0) {
@@ -170,9 +170,9 @@ TEST(TunnelWaveTest, ReflectedWaveArrivalsMatchCharacteristicSpeeds) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 // A blunt nose (2 m, β = 0.36: the Patchway Mk I geometry of docs/fluid.md §7) entering a tunnel
@@ -231,9 +231,9 @@ TEST(TunnelWaveTest, BluntNoseEntryWaveHasNoRadiationOvershoot) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 /// Howe's compression-wave shape (Howe 1998, Proc. R. Soc. Lond. A 454; Howe et al. 2000, J.
@@ -342,4 +342,4 @@ TEST(TunnelWaveTest, EntryWaveRiseMatchesHowesIntegralWithItsKernel) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -180,4 +180,4 @@ TEST(UnsteadyFrictionTest, StandingWaveDecaysAtTheDispersionRelationRate) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-namespace railcosim::fluid {
+namespace railcosim::fluid::core {
 namespace {
 
 std::vector<double> series(const BuffetingSpec& spec, std::uint64_t steps, double dt, double v) {
@@ -50,4 +50,4 @@ TEST(WakeBuffetingTest, ReproducibleUnitVarianceWithStrouhalCorrelation) {
 }
 
 }  // namespace
-}  // namespace railcosim::fluid
+}  // namespace railcosim::fluid::core

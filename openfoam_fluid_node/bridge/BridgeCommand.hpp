@@ -7,6 +7,7 @@
 
 namespace railcosim {
 namespace openfoam {
+namespace bridge {
 
 /// What the OpenFOAM time loop is told to do next by the fluid-role protocol adapter.
 struct BridgeCommand {
@@ -26,5 +27,6 @@ struct BridgeCommand {
   std::string reason;  ///< Abort: why
 };
 
+}  // namespace bridge
 }  // namespace openfoam
 }  // namespace railcosim

@@ -1,4 +1,4 @@
-#include "CouplingBridge.hpp"
+#include "openfoam_fluid_node/bridge/CouplingBridge.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -9,15 +9,15 @@
 
 #include <CLI/CLI.hpp>
 
-#include "RendezvousFluidModel.hpp"
-#include "StepRendezvous.hpp"
-#include "app/NodeOptions.hpp"
-#include "config/CaseDocument.hpp"
-#include "config/ConfigError.hpp"
-#include "config/SharedCaseReader.hpp"
-#include "dds/SolverNode.hpp"
+#include "common/app/NodeOptions.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/SharedCaseReader.hpp"
+#include "common/dds/SolverNode.hpp"
+#include "openfoam_fluid_node/bridge/RendezvousFluidModel.hpp"
+#include "openfoam_fluid_node/bridge/StepRendezvous.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 namespace {
 
 /// Splits a command line at blanks (the node options never contain blanks).
@@ -164,4 +164,4 @@ int CouplingBridge::join() {
   return impl_->exitCode;
 }
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

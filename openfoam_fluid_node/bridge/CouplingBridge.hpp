@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "BridgeCommand.hpp"
-#include "TimeFolderCheckpoint.hpp"
+#include "openfoam_fluid_node/bridge/BridgeCommand.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderCheckpoint.hpp"
 
 namespace railcosim {
 namespace openfoam {
+namespace bridge {
 
 /// The fluid role of a coupled run (docs/protocol.md) for an OpenFOAM solver: starts
 /// dds::SolverNode<FluidModel> on its own thread and exchanges steps with the OpenFOAM time
@@ -24,9 +25,9 @@ class CouplingBridge {
   /// probeNames and initialProbes [Pa, gauge] of the pressure probes (may be empty).
   /// timeout_s bounds every wait of the OpenFOAM side and of the protocol thread on it.
   /// start: the checkpoint time folder the run started from (ok = false: none, or one an MPI
-  /// rank could not take, with start.error; a restart then fails, with that error if any). The environment variable RAILCOSIM_RESTART_ERROR (set by openfoam_fluid_node when
-  /// it could not start the run from the checkpoint the coupler asks for) makes a restart fail
-  /// with its text.
+  /// rank could not take, with start.error; a restart then fails, with that error if any). The
+  /// environment variable RAILCOSIM_RESTART_ERROR (set by openfoam_fluid_node when it could not
+  /// start the run from the checkpoint the coupler asks for) makes a restart fail with its text.
   CouplingBridge(const std::string& arguments, const std::vector<std::string>& carNames,
                  const std::vector<double>& initialLoads,
                  const std::vector<std::string>& probeNames,
@@ -54,5 +55,6 @@ class CouplingBridge {
   std::unique_ptr<Impl> impl_;
 };
 
+}  // namespace bridge
 }  // namespace openfoam
 }  // namespace railcosim

@@ -1,4 +1,4 @@
-#include "FolderDigest.hpp"
+#include "openfoam_fluid_node/bridge/FolderDigest.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "core/Checksum.hpp"
+#include "common/core/Checksum.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 namespace {
 
 namespace fs = std::filesystem;
@@ -104,4 +104,4 @@ FolderDigest FolderDigest::combine(const std::vector<FolderDigest>& ranks) {
   return all;
 }
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

@@ -7,6 +7,7 @@
 
 namespace railcosim {
 namespace openfoam {
+namespace bridge {
 
 /// A checksum over a folder tree (one OpenFOAM time folder of one MPI rank): 64-bit FNV-1a
 /// over every regular file's path relative to the folder, its size and its bytes, files in
@@ -24,5 +25,6 @@ struct FolderDigest {
   static FolderDigest combine(const std::vector<FolderDigest>& ranks);
 };
 
+}  // namespace bridge
 }  // namespace openfoam
 }  // namespace railcosim

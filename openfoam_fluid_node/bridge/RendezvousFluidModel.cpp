@@ -1,13 +1,13 @@
-#include "RendezvousFluidModel.hpp"
+#include "openfoam_fluid_node/bridge/RendezvousFluidModel.hpp"
 
-#include "TimeFolderRecords.hpp"
-#include "core/CheckpointError.hpp"
+#include "common/core/CheckpointError.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderRecords.hpp"
 
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 
 RendezvousFluidModel::RendezvousFluidModel(StepRendezvous& rendezvous, core::LoadSet initialLoads,
                                            std::vector<std::string> carNames,
@@ -134,4 +134,4 @@ std::vector<double> RendezvousFluidModel::channelValues() const {
   return v;
 }
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

@@ -3,11 +3,11 @@
 #include <string>
 #include <vector>
 
-#include "StepRendezvous.hpp"
-#include "TimeFolderCheckpoint.hpp"
-#include "core/CoupledModel.hpp"
+#include "common/core/CoupledModel.hpp"
+#include "openfoam_fluid_node/bridge/StepRendezvous.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderCheckpoint.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 
 /// The fluid model that dds::SolverNode drives, standing for the OpenFOAM run: advance() hands
 /// the applied kinematics to the OpenFOAM time loop (StepRendezvous) and waits for the loads of
@@ -53,4 +53,4 @@ class RendezvousFluidModel final : public core::FluidModel {
   std::string restartError_;
 };
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

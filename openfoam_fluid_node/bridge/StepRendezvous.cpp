@@ -1,8 +1,8 @@
-#include "StepRendezvous.hpp"
+#include "openfoam_fluid_node/bridge/StepRendezvous.hpp"
 
 #include <stdexcept>
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 
 void StepRendezvous::post(BridgeCommand command) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -92,4 +92,4 @@ void StepRendezvous::answerCheckpoint(TimeFolderCheckpoint result) {
   changed_.notify_all();
 }
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "BridgeCommand.hpp"
-#include "TimeFolderCheckpoint.hpp"
+#include "openfoam_fluid_node/bridge/BridgeCommand.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderCheckpoint.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 
 /// Hand-off between the protocol thread (dds::SolverNode driving RendezvousFluidModel) and the
 /// OpenFOAM time loop: the protocol thread posts a command and waits for the loads of the
@@ -58,4 +58,4 @@ class StepRendezvous {
   std::string closeReason_;
 };
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

@@ -6,6 +6,7 @@
 
 namespace railcosim {
 namespace openfoam {
+namespace bridge {
 
 /// What the OpenFOAM side wrote for a checkpoint (or found at a restart): the time folder of
 /// the accepted time on every MPI rank, its digest over all ranks (FolderDigest::combine), and
@@ -20,5 +21,6 @@ struct TimeFolderCheckpoint {
   std::uint64_t bytes = 0;
 };
 
+}  // namespace bridge
 }  // namespace openfoam
 }  // namespace railcosim

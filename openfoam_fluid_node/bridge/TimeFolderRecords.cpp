@@ -1,11 +1,11 @@
-#include "TimeFolderRecords.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderRecords.hpp"
 
 #include <vector>
 
-#include "FolderDigest.hpp"
-#include "core/CheckpointError.hpp"
+#include "common/core/CheckpointError.hpp"
+#include "openfoam_fluid_node/bridge/FolderDigest.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 
 void TimeFolderRecords::put(core::StateWriter& out, const TimeFolderCheckpoint& folder) {
   out.putText("openfoam.time_name", folder.timeName);
@@ -60,4 +60,4 @@ void TimeFolderRecords::verify(const std::filesystem::path& caseDir,
   }
 }
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <string>
 
-#include "TimeFolderCheckpoint.hpp"
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderCheckpoint.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::bridge {
 
 /// The records of the OpenFOAM node's state file that name its checkpoint time folder
 /// (docs/restart.md): name, exact time, MPI ranks, digest and size over all ranks. Written by
@@ -27,4 +27,4 @@ class TimeFolderRecords {
                      const std::string& source);
 };
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::bridge

@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "config/ConfigError.hpp"
-#include "config/SharedCaseReader.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/SharedCaseReader.hpp"
 
 namespace railcosim::openfoam::config {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "openfoam_fluid_node/config/OpenFoamCase.hpp"
 
 namespace railcosim::openfoam::config {

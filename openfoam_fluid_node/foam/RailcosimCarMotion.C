@@ -1,8 +1,8 @@
-#include "RailcosimCarMotion.H"
+#include "openfoam_fluid_node/foam/RailcosimCarMotion.H"
 
 #include "addToRunTimeSelectionTable.H"
-#include "RailcosimCoupling.H"
-#include "RailcosimNominalPath.H"
+#include "openfoam_fluid_node/foam/RailcosimCoupling.H"
+#include "openfoam_fluid_node/foam/RailcosimNominalPath.H"
 #include "Time.H"
 
 namespace Foam

@@ -1,4 +1,4 @@
-#include "RailcosimCoupling.H"
+#include "openfoam_fluid_node/foam/RailcosimCoupling.H"
 
 #include <chrono>
 #include <cstdlib>
@@ -15,7 +15,7 @@
 #include "IFstream.H"
 #include "OSspecific.H"
 
-#include "FolderDigest.hpp"
+#include "openfoam_fluid_node/bridge/FolderDigest.hpp"
 
 namespace Foam
 {
@@ -58,7 +58,7 @@ StateHeader readHeader(Foam::Istream& is)
 }
 
 // A rank's digest as text (64-bit values do not fit a label) for the gather to rank 0.
-Foam::string digestText(const railcosim::openfoam::FolderDigest& d)
+Foam::string digestText(const railcosim::openfoam::bridge::FolderDigest& d)
 {
     return Foam::string
     (
@@ -66,9 +66,9 @@ Foam::string digestText(const railcosim::openfoam::FolderDigest& d)
     );
 }
 
-railcosim::openfoam::FolderDigest digestOf(const std::string& text)
+railcosim::openfoam::bridge::FolderDigest digestOf(const std::string& text)
 {
-    railcosim::openfoam::FolderDigest d;
+    railcosim::openfoam::bridge::FolderDigest d;
     std::istringstream in(text);
     in >> d.digest >> d.bytes >> d.files;
     return d;
@@ -81,10 +81,10 @@ struct RankDigests
     bool ok = true;
     int failedRank = -1;
     std::string error;
-    railcosim::openfoam::FolderDigest all;
+    railcosim::openfoam::bridge::FolderDigest all;
 };
 
-RankDigests gatherDigests(const std::string& error, const railcosim::openfoam::FolderDigest& d)
+RankDigests gatherDigests(const std::string& error, const railcosim::openfoam::bridge::FolderDigest& d)
 {
     using Foam::Pstream;
     Foam::List<Foam::string> outcome(Pstream::nProcs());
@@ -93,7 +93,7 @@ RankDigests gatherDigests(const std::string& error, const railcosim::openfoam::F
     Pstream::gatherList(outcome);
     RankDigests r;
     if (!Pstream::master()) return r;
-    std::vector<railcosim::openfoam::FolderDigest> ranks;
+    std::vector<railcosim::openfoam::bridge::FolderDigest> ranks;
     forAll(outcome, rank)
     {
         const std::string& o = outcome[rank];
@@ -106,7 +106,7 @@ RankDigests gatherDigests(const std::string& error, const railcosim::openfoam::F
         }
         ranks.push_back(digestOf(o.substr(3)));
     }
-    r.all = railcosim::openfoam::FolderDigest::combine(ranks);
+    r.all = railcosim::openfoam::bridge::FolderDigest::combine(ranks);
     return r;
 }
 
@@ -114,7 +114,7 @@ RankDigests gatherDigests(const std::string& error, const railcosim::openfoam::F
 // destructor: without this hook the protocol thread would wait for the step's loads until its
 // timeout before it told the coupler. Only an exit hook reaches the bridge then, hence this one
 // process-wide pointer (rank 0; set while the bridge runs).
-::railcosim::openfoam::CouplingBridge* bridgeAtExit = nullptr;
+::railcosim::openfoam::bridge::CouplingBridge* bridgeAtExit = nullptr;
 
 void abandonBridgeAtExit()
 {
@@ -143,7 +143,7 @@ struct CommandMessage
 // gets it. Rank 0 takes the kinematics of an Advance, Finish or Abort into `kinematics`.
 CommandMessage receiveCommand
 (
-    railcosim::openfoam::CouplingBridge* bridge,
+    railcosim::openfoam::bridge::CouplingBridge* bridge,
     Foam::List<Foam::scalar>& kinematics
 )
 {
@@ -152,17 +152,17 @@ CommandMessage receiveCommand
     Foam::label restoreFirst = 0;
     if (Pstream::master())
     {
-        ::railcosim::openfoam::BridgeCommand c;
+        ::railcosim::openfoam::bridge::BridgeCommand c;
         try
         {
             c = bridge->next();
         }
         catch (const std::exception& e)
         {
-            c.kind = ::railcosim::openfoam::BridgeCommand::Kind::Abort;
+            c.kind = ::railcosim::openfoam::bridge::BridgeCommand::Kind::Abort;
             c.reason = e.what();
         }
-        typedef ::railcosim::openfoam::BridgeCommand::Kind Kind;
+        typedef ::railcosim::openfoam::bridge::BridgeCommand::Kind Kind;
         m.kind = c.kind == Kind::Advance ? kAdvance
                : c.kind == Kind::Finish ? kFinish
                : c.kind == Kind::Checkpoint ? kCheckpoint
@@ -193,10 +193,10 @@ CommandMessage receiveCommand
 RankDigests digestStartFolder(const Foam::Time& time)
 {
     std::string error;
-    ::railcosim::openfoam::FolderDigest digest;
+    ::railcosim::openfoam::bridge::FolderDigest digest;
     try
     {
-        digest = ::railcosim::openfoam::FolderDigest::of(time.timePath(), false);
+        digest = ::railcosim::openfoam::bridge::FolderDigest::of(time.timePath(), false);
     }
     catch (const std::exception& e)
     {
@@ -238,7 +238,7 @@ Foam::functionObjects::RailcosimCoupling::RailcosimCoupling
             }
         }
     }
-    const ::railcosim::openfoam::TimeFolderCheckpoint start = restoreAtStart();
+    const ::railcosim::openfoam::bridge::TimeFolderCheckpoint start = restoreAtStart();
     std::vector<double> loads0 = currentLoads();
     std::vector<double> probes0 = probePressures();
     // Rank 0 joins the run; a bad node option or case ends every rank with exit code 2 and a
@@ -260,7 +260,7 @@ Foam::functionObjects::RailcosimCoupling::RailcosimCoupling
             for (const word& n : probeNames_) probeNames.push_back(n);
             bridge_.reset
             (
-                new ::railcosim::openfoam::CouplingBridge
+                new ::railcosim::openfoam::bridge::CouplingBridge
                 (
                     args, names, loads0, probeNames, probes0, timeout_s, start
                 )
@@ -375,7 +375,7 @@ void Foam::functionObjects::RailcosimCoupling::answerCheckpointCommand
     label step
 )
 {
-    ::railcosim::openfoam::TimeFolderCheckpoint result;
+    ::railcosim::openfoam::bridge::TimeFolderCheckpoint result;
     if (write)
     {
         result = writeCheckpoint();
@@ -564,11 +564,11 @@ bool Foam::functionObjects::RailcosimCoupling::execute()
     return true;
 }
 
-::railcosim::openfoam::TimeFolderCheckpoint
+::railcosim::openfoam::bridge::TimeFolderCheckpoint
 Foam::functionObjects::RailcosimCoupling::writeCheckpoint()
 {
     const auto t0 = std::chrono::steady_clock::now();
-    ::railcosim::openfoam::TimeFolderCheckpoint result;
+    ::railcosim::openfoam::bridge::TimeFolderCheckpoint result;
     result.timeName = time_.timeName();
     result.time_s = time_.value();
     result.ranks = Pstream::nProcs();
@@ -578,7 +578,7 @@ Foam::functionObjects::RailcosimCoupling::writeCheckpoint()
     // A regular write time keeps its folder when the checkpoint is pruned.
     const bool regular = writeStep_;
     std::string error;
-    ::railcosim::openfoam::FolderDigest digest;
+    ::railcosim::openfoam::bridge::FolderDigest digest;
     try
     {
         // OpenFOAM's own time folder, binary whatever the case's writeFormat (exact values):
@@ -605,7 +605,7 @@ Foam::functionObjects::RailcosimCoupling::writeCheckpoint()
                 throw std::runtime_error("cannot write " + (uniform/kStateFile));
             }
         }
-        digest = ::railcosim::openfoam::FolderDigest::of(time_.timePath(), true);
+        digest = ::railcosim::openfoam::bridge::FolderDigest::of(time_.timePath(), true);
     }
     catch (const std::exception& e)
     {
@@ -623,7 +623,7 @@ Foam::functionObjects::RailcosimCoupling::writeCheckpoint()
         }
         if (result.ok)
         {
-            const ::railcosim::openfoam::FolderDigest& all = gathered.all;
+            const ::railcosim::openfoam::bridge::FolderDigest& all = gathered.all;
             result.digest = all.digest;
             result.bytes = all.bytes;
             Info<< "railcosimCoupling: checkpoint of step " << step_ << ": time folder "
@@ -694,11 +694,11 @@ void Foam::functionObjects::RailcosimCoupling::pruneCheckpoints
     }
 }
 
-::railcosim::openfoam::TimeFolderCheckpoint
+::railcosim::openfoam::bridge::TimeFolderCheckpoint
 Foam::functionObjects::RailcosimCoupling::restoreAtStart()
 {
     const auto t0 = std::chrono::steady_clock::now();
-    ::railcosim::openfoam::TimeFolderCheckpoint start;
+    ::railcosim::openfoam::bridge::TimeFolderCheckpoint start;
     const fileName file = time_.timePath()/"uniform"/kStateFile;
     const label here = isFile(file) ? 1 : 0;
     const label n = returnReduce(here, sumOp<label>());

@@ -30,11 +30,11 @@
 
 #include "fvMeshFunctionObject.H"
 #include "OFstream.H"
-#include "RailcosimLoads.H"
-#include "StepCheckpoint.H"
+#include "openfoam_fluid_node/foam/RailcosimLoads.H"
+#include "openfoam_fluid_node/foam/StepCheckpoint.H"
 
-#include "CouplingBridge.hpp"
-#include "TimeFolderCheckpoint.hpp"
+#include "openfoam_fluid_node/bridge/CouplingBridge.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderCheckpoint.hpp"
 
 namespace Foam
 {
@@ -79,7 +79,7 @@ private:
     //- An Advance command: save or restore the step start, check the clock, take dt.
     void beginStep(bool restoreFirst, scalar t_s, scalar dt_s, label step, label iteration);
     //- Collective: writes the checkpoint time folder of the current (accepted) time.
-    ::railcosim::openfoam::TimeFolderCheckpoint writeCheckpoint();
+    ::railcosim::openfoam::bridge::TimeFolderCheckpoint writeCheckpoint();
     //- Collective: deletes the checkpoint time folders of steps before keepFrom (after
     //  `after` too, when >= 0: those of a later, abandoned part of the run). A folder whose
     //  state file has no readable header (a solver killed while writing it) goes when its time
@@ -90,14 +90,14 @@ private:
     //  coupler refuses (no Advance ever comes) leaves the first run's files untouched.
     void openResultFiles();
     //- Collective: if the run starts from a checkpoint time folder, restores its state.
-    ::railcosim::openfoam::TimeFolderCheckpoint restoreAtStart();
+    ::railcosim::openfoam::bridge::TimeFolderCheckpoint restoreAtStart();
     //- Reads this rank's checkpoint state file (probe cells, step state) and restores it;
     //  returns its step.
     label readCheckpointState(const fileName& file);
 
     RailcosimLoads loads_;
     railcosim::StepCheckpoint checkpoint_;
-    std::unique_ptr<::railcosim::openfoam::CouplingBridge> bridge_;  // rank 0 only
+    std::unique_ptr<::railcosim::openfoam::bridge::CouplingBridge> bridge_;  // rank 0 only
     autoPtr<OFstream> file_;
     wordList probeNames_;
     labelList probeCells_;  //- local cell of each probe, -1 on the other ranks

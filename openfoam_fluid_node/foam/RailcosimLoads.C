@@ -1,9 +1,9 @@
-#include "RailcosimLoads.H"
+#include "openfoam_fluid_node/foam/RailcosimLoads.H"
 
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
 #include "fvMesh.H"
-#include "RailcosimNominalPath.H"
+#include "openfoam_fluid_node/foam/RailcosimNominalPath.H"
 
 namespace Foam
 {

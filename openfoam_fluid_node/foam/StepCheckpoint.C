@@ -1,4 +1,4 @@
-#include "StepCheckpoint.H"
+#include "openfoam_fluid_node/foam/StepCheckpoint.H"
 
 #include "cellCellStencilObject.H"
 

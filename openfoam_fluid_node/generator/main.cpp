@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "config/CaseDocument.hpp"
-#include "config/CaseOverrides.hpp"
-#include "config/ConfigError.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseOverrides.hpp"
+#include "common/config/ConfigError.hpp"
 #include "openfoam_fluid_node/config/OpenFoamCaseReader.hpp"
 #include "openfoam_fluid_node/generator/CaseGenerator.hpp"
 

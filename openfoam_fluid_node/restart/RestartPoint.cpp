@@ -1,18 +1,18 @@
-#include "RestartPoint.hpp"
+#include "openfoam_fluid_node/restart/RestartPoint.hpp"
 
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
 
 #include "Railcosim.h"
-#include "TimeFolderRecords.hpp"
-#include "core/StateFile.hpp"
-#include "dds/Inbox.hpp"
-#include "dds/Participant.hpp"
-#include "dds/Reader.hpp"
-#include "dds/TopicNames.hpp"
+#include "common/core/StateFile.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/Reader.hpp"
+#include "common/dds/TopicNames.hpp"
+#include "openfoam_fluid_node/bridge/TimeFolderRecords.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::restart {
 
 RestartPoint::Result RestartPoint::find() const {
   Result out;
@@ -55,8 +55,8 @@ RestartPoint::Result RestartPoint::find() const {
   try {
     core::StateReader state =
         core::StateFile::read(path, c->checkpoint_tag().to_string(), step, checksum);
-    const TimeFolderCheckpoint folder = TimeFolderRecords::get(state);
-    TimeFolderRecords::verify(options_.foamCase, folder, path.string());
+    const bridge::TimeFolderCheckpoint folder = bridge::TimeFolderRecords::get(state);
+    bridge::TimeFolderRecords::verify(options_.foamCase, folder, path.string());
     out.timeName = folder.timeName;
     out.check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } catch (const std::exception& e) {
@@ -65,4 +65,4 @@ RestartPoint::Result RestartPoint::find() const {
   return out;
 }
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::restart

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "dds/DdsSettings.hpp"
+#include "common/dds/DdsSettings.hpp"
 
-namespace railcosim::openfoam {
+namespace railcosim::openfoam::restart {
 
 /// Where the OpenFOAM run of a (re)started fluid node must start (docs/restart.md): the node
 /// joins the run only to read the case (railcosim/case), and for a restart checks its state
@@ -40,4 +40,4 @@ class RestartPoint {
   Options options_;
 };
 
-}  // namespace railcosim::openfoam
+}  // namespace railcosim::openfoam::restart

@@ -9,9 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "RestartPoint.hpp"
-#include "app/NodeOptions.hpp"
-#include "app/ReportErrors.hpp"
+#include "common/app/NodeOptions.hpp"
+#include "common/app/ReportErrors.hpp"
+#include "openfoam_fluid_node/restart/RestartPoint.hpp"
 
 int main(int argc, char** argv) {
   using namespace railcosim;
@@ -32,13 +32,14 @@ int main(int argc, char** argv) {
         app::setupLogging(node.name + "-restart-point", "warn");
         app::NodeOptions withRole = node;
         if (withRole.identity.empty()) withRole.identity = "fluid";
-        openfoam::RestartPoint::Options o;
+        openfoam::restart::RestartPoint::Options o;
         o.dds = app::toDdsSettings(withRole);
         o.nodeName = node.name;
         o.checkpointDir = node.checkpointDir;
         o.foamCase = foamCase;
         o.timeout = std::chrono::milliseconds(static_cast<long>(node.startupTimeout_s * 1e3));
-        const openfoam::RestartPoint::Result point = openfoam::RestartPoint(o).find();
+        const openfoam::restart::RestartPoint::Result point =
+            openfoam::restart::RestartPoint(o).find();
         std::cout << "restart=" << (point.restart ? 1 : 0) << "\n";
         if (point.restart) {
           std::cout << "step=" << point.step << "\n";

@@ -2,9 +2,7 @@
 add_executable(railcosim_openfoam_tests FoamLibraryRunTest.cpp FoamCoupledRunTest.cpp
                                         FoamTrainCaseTest.cpp FoamRestartTest.cpp
                                         FolderDigestTest.cpp ../bridge/FolderDigest.cpp)
-target_include_directories(railcosim_openfoam_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests
-                                                           ${CMAKE_CURRENT_SOURCE_DIR}/../bridge
-                                                           ${PROJECT_SOURCE_DIR}/common)
+target_include_directories(railcosim_openfoam_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_openfoam_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(railcosim_openfoam_tests PRIVATE
   RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAILCOSIM_FOAM_LIBDIR="${RAILCOSIM_FOAM_LIBDIR}"

@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/CsvTable.hpp"
-#include "support/ProcessRunner.hpp"
+#include "tests/support/CsvTable.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace fs = std::filesystem;
 using railcosim::testing::CsvTable;

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "support/ProcessRunner.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace fs = std::filesystem;
 using railcosim::testing::freshDir;

@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/ProcessRunner.hpp"
-#include "support/ResultsFiles.hpp"
+#include "tests/support/ProcessRunner.hpp"
+#include "tests/support/ResultsFiles.hpp"
 
 namespace fs = std::filesystem;
 using railcosim::testing::freshDir;

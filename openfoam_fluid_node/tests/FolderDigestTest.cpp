@@ -10,12 +10,13 @@
 #include <string>
 #include <string_view>
 
-#include "FolderDigest.hpp"
-#include "core/Checksum.hpp"
-#include "support/ProcessRunner.hpp"
+#include "common/core/Checksum.hpp"
+#include "openfoam_fluid_node/bridge/FolderDigest.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace fs = std::filesystem;
-using railcosim::openfoam::FolderDigest;
+
+namespace railcosim::openfoam::bridge {
 
 namespace {
 
@@ -94,3 +95,5 @@ TEST(FolderDigestCombine, DependsOnTheRankOrder) {
 }
 
 }  // namespace
+
+}  // namespace railcosim::openfoam::bridge

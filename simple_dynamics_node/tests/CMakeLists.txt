@@ -10,7 +10,7 @@ railcosim_warnings(simple_dynamics_tests)
 gtest_discover_tests(simple_dynamics_tests TEST_PREFIX simple_dynamics. DISCOVERY_TIMEOUT 60)
 
 add_executable(simple_dynamics_process_tests SimpleDynamicsProcessTest.cpp)
-target_include_directories(simple_dynamics_process_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(simple_dynamics_process_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(simple_dynamics_process_tests PRIVATE nlohmann_json::nlohmann_json
                                                             GTest::gtest_main)
 target_compile_definitions(simple_dynamics_process_tests PRIVATE

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/CsvTable.hpp"
-#include "support/ProcessRunner.hpp"
+#include "tests/support/CsvTable.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace {
 

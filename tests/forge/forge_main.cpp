@@ -19,14 +19,14 @@
 #include <CLI/CLI.hpp>
 
 #include "Railcosim.h"
-#include "app/NodeOptions.hpp"
-#include "config/ConfigError.hpp"
-#include "dds/MessageConversion.hpp"
-#include "dds/Participant.hpp"
-#include "dds/TopicNames.hpp"
-#include "dds/Writer.hpp"
+#include "common/app/NodeOptions.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/dds/MessageConversion.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/TopicNames.hpp"
+#include "common/dds/Writer.hpp"
 
-namespace railcosim {
+namespace railcosim::testing {
 namespace {
 
 // One line in one write(2): Fast DDS's log thread writes to the same stream, and a line built
@@ -134,8 +134,8 @@ int forge(int argc, char** argv) {
 }
 
 }  // namespace
-}  // namespace railcosim
+}  // namespace railcosim::testing
 
 int main(int argc, char** argv) {
-  return railcosim::forge(argc, argv);
+  return railcosim::testing::forge(argc, argv);
 }

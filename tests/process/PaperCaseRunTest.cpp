@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/CsvTable.hpp"
-#include "support/ProcessRunner.hpp"
+#include "tests/support/CsvTable.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace railcosim::testing {
 namespace {

@@ -12,12 +12,12 @@
 #include <gtest/gtest.h>
 
 #include "Railcosim.h"
-#include "dds/Inbox.hpp"
-#include "dds/MessageConversion.hpp"
-#include "dds/Participant.hpp"
-#include "dds/Reader.hpp"
-#include "dds/Writer.hpp"
-#include "support/ProcessRunner.hpp"
+#include "common/dds/Inbox.hpp"
+#include "common/dds/MessageConversion.hpp"
+#include "common/dds/Participant.hpp"
+#include "common/dds/Reader.hpp"
+#include "common/dds/Writer.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace railcosim::testing {
 namespace {

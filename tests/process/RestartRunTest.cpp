@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/ProcessRunner.hpp"
-#include "support/ResultsFiles.hpp"
+#include "tests/support/ProcessRunner.hpp"
+#include "tests/support/ResultsFiles.hpp"
 
 namespace railcosim::testing {
 namespace {
@@ -64,9 +64,8 @@ TEST(RestartOptions, AFromStepOutOfRangeIsRefusedNamingTheOption) {
   const fs::path dir = freshDir("restart-opt");
   const std::string coupler = std::string(RAILCOSIM_BIN_DIR) + "/coupler_node ";
   for (const std::string step : {"-1", "4294967296", "8589934591"}) {
-    const auto r = runCommand(coupler + sourceDir() + kCase + " --restart " + dir.string() +
-                                  " --from-step " + step,
-                              30);
+    const auto r = runCommand(
+        coupler + sourceDir() + kCase + " --restart " + dir.string() + " --from-step " + step, 30);
     EXPECT_NE(r.exitCode, 0) << step << ": " << r.output;
     EXPECT_NE(r.output.find("--from-step"), std::string::npos) << step << ": " << r.output;
     EXPECT_EQ(r.output.find("no case.yaml there"), std::string::npos) << step << ": " << r.output;

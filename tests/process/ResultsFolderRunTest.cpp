@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "support/ProcessRunner.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace railcosim::testing {
 namespace {

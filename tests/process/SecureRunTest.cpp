@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "support/ProcessRunner.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace railcosim::testing {
 namespace {
@@ -167,8 +167,7 @@ TEST_F(SecureRun, OnlyTheRightIdentitiesTakePartAndResultsEqualThePlainRun) {
       bg("echo_monitor", monitor("--run-id " + id + " --count 1 --timeout 30 --security " + sec() +
                                  " echo railcosim/coupling")) +
       "sleep 0.3; " + runCaseCommand(id, "secure", "--security " + sec()) +
-      " & run=$!; sleep 0.3; " +
-      bg("mon_plain", monitor("--run-id \"*\" --timeout 3 nodes")) +
+      " & run=$!; sleep 0.3; " + bg("mon_plain", monitor("--run-id \"*\" --timeout 3 nodes")) +
       // (echo a topic the forgers do not write: the plain probes see each other's traffic)
       bg("echo_plain",
          monitor("--run-id " + id + " --count 1 --timeout 3 echo railcosim/coupling")) +

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "support/ProcessRunner.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace railcosim::testing {
 namespace {
@@ -81,20 +81,19 @@ TEST_F(TrustRun, ForgedAbortAndFinishFromAnotherParticipantHaveNoEffect) {
 TEST_F(TrustRun, SimpleDynamicsNodeObeysOnlyItsCoupler) {
   const std::string simpleCase = sourceDir() + "/cases/paper/simple_dynamics_coupled.yaml";
   const auto command = [&](const std::string& id, const std::string& out) {
-    return "RAILCOSIM_BIN=" + std::string(RAILCOSIM_BIN_DIR) + " " + runCase() + " " +
-           simpleCase + " --quiet --set run.t_end_s=0.2 --domain " + std::to_string(domain_) +
-           " --run-id " + id + " --output " + (dir_ / out).string();
+    return "RAILCOSIM_BIN=" + std::string(RAILCOSIM_BIN_DIR) + " " + runCase() + " " + simpleCase +
+           " --quiet --set run.t_end_s=0.2 --domain " + std::to_string(domain_) + " --run-id " +
+           id + " --output " + (dir_ / out).string();
   };
   const auto ref = runCommand(command("simple-ref", "ref"), 120);
   ASSERT_EQ(ref.exitCode, 0) << ref.output;
   const std::string forgeLog = (dir_ / "forge.log").string();
-  const auto r = runCommand(bin("railcosim_forge") + " --run-id simple-forged --domain " +
-                                std::to_string(domain_) +
-                                " --first-step 0 --last-step 200 --inputs --bodies 3 --for-s 8 > " +
-                                forgeLog + " 2>&1 & forger=$!; sleep 0.5; " +
-                                command("simple-forged", "forged") +
-                                "; code=$?; wait $forger; exit $code",
-                            120);
+  const auto r = runCommand(
+      bin("railcosim_forge") + " --run-id simple-forged --domain " + std::to_string(domain_) +
+          " --first-step 0 --last-step 200 --inputs --bodies 3 --for-s 8 > " + forgeLog +
+          " 2>&1 & forger=$!; sleep 0.5; " + command("simple-forged", "forged") +
+          "; code=$?; wait $forger; exit $code",
+      120);
   ASSERT_EQ(r.exitCode, 0) << r.output << slurp(dir_ / "forged/logs/coupler.log");
   EXPECT_EQ(slurp(dir_ / "ref/timeseries.csv"), slurp(dir_ / "forged/timeseries.csv"));
   const std::string log = slurp(dir_ / "forged/logs/dynamics.log");

@@ -12,11 +12,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "config/CaseDocument.hpp"
+#include "common/config/CaseDocument.hpp"
 #include "examples/verification/VerificationConfigReader.hpp"
-#include "support/AnalyticOscillator.hpp"
-#include "support/CsvTable.hpp"
-#include "support/ProcessRunner.hpp"
+#include "tests/support/AnalyticOscillator.hpp"
+#include "tests/support/CsvTable.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
 namespace railcosim::testing {
 namespace {

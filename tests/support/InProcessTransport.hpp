@@ -2,14 +2,14 @@
 
 #include <memory>
 
-#include "core/CoupledModel.hpp"
+#include "common/core/CoupledModel.hpp"
 #include "coupler_node/core/CouplingTransport.hpp"
 
 namespace railcosim::testing {
 
 /// Runs the two models in the test process with the SolverNode call sequence (checkpoint at
 /// BEGIN_STEP, restore before every redo), so the coupling scheme is tested without DDS.
-class InProcessTransport final : public coupler::CouplingTransport {
+class InProcessTransport final : public coupler::core::CouplingTransport {
  public:
   InProcessTransport(core::FluidModel& fluid, core::DynamicsModel& dynamics)
       : fluid_(fluid), dynamics_(dynamics) {}

@@ -1,10 +1,10 @@
-#include "contact/ContactGeometry.hpp"
+#include "dynamics_node/core/contact/ContactGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/RootFinding.hpp"
+#include "dynamics_node/core/contact/RootFinding.hpp"
 
 namespace railcosim::dynamics::contact {
 namespace {

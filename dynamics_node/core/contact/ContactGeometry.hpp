@@ -2,10 +2,10 @@
 
 #include <memory>
 
-#include "contact/SideContact.hpp"
-#include "contact/WheelRailSide.hpp"
-#include "contact/WheelsetTrackParams.hpp"
-#include "profiles/Profile.hpp"
+#include "dynamics_node/core/contact/SideContact.hpp"
+#include "dynamics_node/core/contact/WheelRailSide.hpp"
+#include "dynamics_node/core/contact/WheelsetTrackParams.hpp"
+#include "dynamics_node/core/profiles/Profile.hpp"
 
 namespace railcosim::dynamics::contact {
 

@@ -1,4 +1,4 @@
-#include "contact/ContactTable.hpp"
+#include "dynamics_node/core/contact/ContactTable.hpp"
 
 #include <algorithm>
 #include <cmath>

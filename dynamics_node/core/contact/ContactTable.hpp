@@ -3,9 +3,9 @@
 #include <array>
 #include <vector>
 
-#include "contact/ContactGeometry.hpp"
-#include "contact/HertzContact.hpp"
-#include "contact/KalkerCoefficients.hpp"
+#include "dynamics_node/core/contact/ContactGeometry.hpp"
+#include "dynamics_node/core/contact/HertzContact.hpp"
+#include "dynamics_node/core/contact/KalkerCoefficients.hpp"
 
 namespace railcosim::dynamics::contact {
 

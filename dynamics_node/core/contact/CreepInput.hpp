@@ -1,6 +1,6 @@
 #pragma once
 
-#include "contact/KalkerCoefficients.hpp"
+#include "dynamics_node/core/contact/KalkerCoefficients.hpp"
 
 namespace railcosim::dynamics::contact {
 

@@ -1,4 +1,4 @@
-#include "contact/Creepage.hpp"
+#include "dynamics_node/core/contact/Creepage.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "contact/Fastsim.hpp"
+#include "dynamics_node/core/contact/Fastsim.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,9 +1,9 @@
-#include "contact/HertzContact.hpp"
+#include "dynamics_node/core/contact/HertzContact.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/RootFinding.hpp"
+#include "dynamics_node/core/contact/RootFinding.hpp"
 
 namespace railcosim::dynamics::contact {
 namespace {

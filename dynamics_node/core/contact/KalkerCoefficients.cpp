@@ -1,4 +1,4 @@
-#include "contact/KalkerCoefficients.hpp"
+#include "dynamics_node/core/contact/KalkerCoefficients.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "contact/LinearCreep.hpp"
+#include "dynamics_node/core/contact/LinearCreep.hpp"
 
 #include <cmath>
 

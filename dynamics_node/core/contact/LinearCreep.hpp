@@ -1,7 +1,7 @@
 #pragma once
 
-#include "contact/CreepInput.hpp"
-#include "contact/KalkerCoefficients.hpp"
+#include "dynamics_node/core/contact/CreepInput.hpp"
+#include "dynamics_node/core/contact/KalkerCoefficients.hpp"
 
 namespace railcosim::dynamics::contact {
 

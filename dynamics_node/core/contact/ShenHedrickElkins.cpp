@@ -1,8 +1,8 @@
-#include "contact/ShenHedrickElkins.hpp"
+#include "dynamics_node/core/contact/ShenHedrickElkins.hpp"
 
 #include <cmath>
 
-#include "contact/LinearCreep.hpp"
+#include "dynamics_node/core/contact/LinearCreep.hpp"
 
 namespace railcosim::dynamics::contact {
 

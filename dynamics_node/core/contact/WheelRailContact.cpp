@@ -1,11 +1,11 @@
-#include "contact/WheelRailContact.hpp"
+#include "dynamics_node/core/contact/WheelRailContact.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/LinearCreep.hpp"
-#include "contact/ShenHedrickElkins.hpp"
+#include "dynamics_node/core/contact/LinearCreep.hpp"
+#include "dynamics_node/core/contact/ShenHedrickElkins.hpp"
 
 namespace railcosim::dynamics::contact {
 

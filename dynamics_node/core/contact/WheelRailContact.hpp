@@ -4,10 +4,10 @@
 
 #include <Eigen/Core>
 
-#include "contact/ContactTable.hpp"
-#include "contact/CreepInput.hpp"
-#include "contact/Creepage.hpp"
-#include "contact/Fastsim.hpp"
+#include "dynamics_node/core/contact/ContactTable.hpp"
+#include "dynamics_node/core/contact/CreepInput.hpp"
+#include "dynamics_node/core/contact/Creepage.hpp"
+#include "dynamics_node/core/contact/Fastsim.hpp"
 
 namespace railcosim::dynamics::contact {
 

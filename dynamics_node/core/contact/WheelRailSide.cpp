@@ -1,4 +1,4 @@
-#include "contact/WheelRailSide.hpp"
+#include "dynamics_node/core/contact/WheelRailSide.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "contact/RootFinding.hpp"
+#include "dynamics_node/core/contact/RootFinding.hpp"
 
 namespace railcosim::dynamics::contact {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "contact/SideContact.hpp"
-#include "contact/WheelsetTrackParams.hpp"
-#include "profiles/Profile.hpp"
+#include "dynamics_node/core/contact/SideContact.hpp"
+#include "dynamics_node/core/contact/WheelsetTrackParams.hpp"
+#include "dynamics_node/core/profiles/Profile.hpp"
 
 namespace railcosim::dynamics::contact {
 

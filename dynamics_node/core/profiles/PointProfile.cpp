@@ -1,4 +1,4 @@
-#include "profiles/PointProfile.hpp"
+#include "dynamics_node/core/profiles/PointProfile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "profiles/Profile.hpp"
+#include "dynamics_node/core/profiles/Profile.hpp"
 
 namespace railcosim::dynamics::profiles {
 

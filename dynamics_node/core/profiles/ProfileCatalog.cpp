@@ -1,13 +1,13 @@
-#include "profiles/ProfileCatalog.hpp"
+#include "dynamics_node/core/profiles/ProfileCatalog.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <stdexcept>
 
-#include "profiles/PointProfile.hpp"
-#include "profiles/Rail60E1.hpp"
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/profiles/PointProfile.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
 namespace railcosim::dynamics::profiles {
 namespace {

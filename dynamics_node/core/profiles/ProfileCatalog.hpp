@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "profiles/Profile.hpp"
+#include "dynamics_node/core/profiles/Profile.hpp"
 
 namespace railcosim::dynamics::profiles {
 

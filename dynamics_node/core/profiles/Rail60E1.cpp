@@ -1,4 +1,4 @@
-#include "profiles/Rail60E1.hpp"
+#include "dynamics_node/core/profiles/Rail60E1.hpp"
 
 #include <cassert>
 #include <cmath>

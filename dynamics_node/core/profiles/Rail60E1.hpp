@@ -1,6 +1,6 @@
 #pragma once
 
-#include "profiles/Profile.hpp"
+#include "dynamics_node/core/profiles/Profile.hpp"
 
 namespace railcosim::dynamics::profiles {
 

@@ -1,4 +1,4 @@
-#include "profiles/S1002Wheel.hpp"
+#include "dynamics_node/core/profiles/S1002Wheel.hpp"
 
 #include <array>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "track/ChinaBallastlessSpectrum.hpp"
+#include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "track/IrregularitySpectrum.hpp"
+#include "dynamics_node/core/track/IrregularitySpectrum.hpp"
 
 namespace railcosim::dynamics::track {
 

@@ -1,4 +1,4 @@
-#include "track/DiscreteSupportTrack.hpp"
+#include "dynamics_node/core/track/DiscreteSupportTrack.hpp"
 
 #include <array>
 #include <stdexcept>

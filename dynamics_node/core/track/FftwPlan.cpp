@@ -1,4 +1,4 @@
-#include "track/FftwPlan.hpp"
+#include "dynamics_node/core/track/FftwPlan.hpp"
 
 #include <new>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "track/GermanSpectrum.hpp"
+#include "dynamics_node/core/track/GermanSpectrum.hpp"
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
-#include "track/IrregularityGenerator.hpp"
+#include "dynamics_node/core/track/IrregularityGenerator.hpp"
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
 
-#include "track/FftwPlan.hpp"
+#include "dynamics_node/core/track/FftwPlan.hpp"
 
 namespace railcosim::dynamics::track {
 

@@ -2,8 +2,8 @@
 
 #include <cstdint>
 
-#include "track/IrregularitySample.hpp"
-#include "track/IrregularitySpectrum.hpp"
+#include "dynamics_node/core/track/IrregularitySample.hpp"
+#include "dynamics_node/core/track/IrregularitySpectrum.hpp"
 
 namespace railcosim::dynamics::track {
 

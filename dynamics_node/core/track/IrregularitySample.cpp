@@ -1,4 +1,4 @@
-#include "track/IrregularitySample.hpp"
+#include "dynamics_node/core/track/IrregularitySample.hpp"
 
 #include <utility>
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <vector>
 
-#include "track/IrregularitySpectrum.hpp"
+#include "dynamics_node/core/track/IrregularitySpectrum.hpp"
 
 namespace railcosim::dynamics::track {
 

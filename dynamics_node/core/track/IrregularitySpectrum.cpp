@@ -1,4 +1,4 @@
-#include "track/IrregularitySpectrum.hpp"
+#include "dynamics_node/core/track/IrregularitySpectrum.hpp"
 
 namespace railcosim::dynamics::track {
 

@@ -1,4 +1,4 @@
-#include "track/MovingTrackSection.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "track/TrackReceptance.hpp"
+#include "dynamics_node/core/track/TrackReceptance.hpp"
 
 namespace railcosim::dynamics::track {
 namespace {

@@ -1,4 +1,4 @@
-#include "track/TrackIrregularity.hpp"
+#include "dynamics_node/core/track/TrackIrregularity.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "track/IrregularitySample.hpp"
+#include "dynamics_node/core/track/IrregularitySample.hpp"
 
 namespace railcosim::dynamics::track {
 

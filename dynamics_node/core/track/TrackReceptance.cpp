@@ -1,4 +1,4 @@
-#include "track/TrackReceptance.hpp"
+#include "dynamics_node/core/track/TrackReceptance.hpp"
 
 #include <cmath>
 

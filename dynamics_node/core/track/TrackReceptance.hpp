@@ -2,7 +2,7 @@
 
 #include <complex>
 
-#include "track/SlabTrackParams.hpp"
+#include "dynamics_node/core/track/SlabTrackParams.hpp"
 
 namespace railcosim::dynamics::track {
 

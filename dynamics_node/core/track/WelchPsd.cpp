@@ -1,9 +1,9 @@
-#include "track/WelchPsd.hpp"
+#include "dynamics_node/core/track/WelchPsd.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "track/FftwPlan.hpp"
+#include "dynamics_node/core/track/FftwPlan.hpp"
 
 namespace railcosim::dynamics::track {
 

@@ -1,4 +1,4 @@
-#include "vehicle/ArkodeIntegrator.hpp"
+#include "dynamics_node/core/vehicle/ArkodeIntegrator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <arkode/arkode_butcher_dirk.h>
 #include <nvector/nvector_serial.h>
 
-#include "vehicle/SerialVectorOps.hpp"
+#include "dynamics_node/core/vehicle/SerialVectorOps.hpp"
 
 namespace railcosim::dynamics::vehicle {
 namespace {
@@ -49,8 +49,7 @@ ArkodeIntegrator::ArkodeIntegrator(int size, Rhs rhs, const IntegratorSettings& 
   // flexible track it saves a fifth of the Newton iterations (docs/vehicle.md §5).
   check(ARKStepSetPredictorMethod(arkode_, 1), "SetPredictorMethod");
   // Ours in the first fixed step of an advance (advance(), above); a no-op elsewhere.
-  check(ARKStepSetStagePredictFn(arkode_, &ArkodeIntegrator::predictCallback),
-        "SetStagePredictFn");
+  check(ARKStepSetStagePredictFn(arkode_, &ArkodeIntegrator::predictCallback), "SetStagePredictFn");
   // A convergence failure is returned to the caller, which retries (TrainDynamicsModel::advance)
   // and counts it (stats().convergenceFailures); ARKODE's own message for it would only be noise.
   check(ARKStepSetErrHandlerFn(
@@ -135,8 +134,7 @@ int ArkodeIntegrator::rhsCallback(double t, N_Vector y, N_Vector ydot, void* sel
     // ARKODE's first evaluation after the reset is f(t0, y0); anything else: no predictor.
     me->captureStart_ = false;
     const double* yy = N_VGetArrayPointer(y);
-    const bool atStart = t == me->start_.t_s &&
-                         std::equal(yy, yy + me->n_, me->start_.y.data());
+    const bool atStart = t == me->start_.t_s && std::equal(yy, yy + me->n_, me->start_.y.data());
     if (atStart) {
       me->start_.f = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(ydot), me->n_);
       me->start_.valid = true;

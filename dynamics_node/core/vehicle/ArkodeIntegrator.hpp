@@ -9,10 +9,10 @@
 #include <sundials/sundials_nvector.h>
 #include <Eigen/Core>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
-#include "vehicle/IntegratorSettings.hpp"
-#include "vehicle/NewtonMatrixSolver.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "dynamics_node/core/vehicle/IntegratorSettings.hpp"
+#include "dynamics_node/core/vehicle/NewtonMatrixSolver.hpp"
 
 namespace railcosim::dynamics::vehicle {
 
@@ -96,12 +96,12 @@ class ArkodeIntegrator {
     double t_s = 0.0;
     Eigen::VectorXd y, f;
   };
-  StartPoint start_;         // of the advance in progress / the last successful one
-  double lastEnd_s_ = 0.0;   // end time of the last successful advance
+  StartPoint start_;           // of the advance in progress / the last successful one
+  double lastEnd_s_ = 0.0;     // end time of the last successful advance
   bool captureStart_ = false;  // the next right-hand side is f(t0, y0)
-  StartPoint history_;       // start of the committed step (predictor)
+  StartPoint history_;         // start of the committed step (predictor)
   double historyEnd_s_ = 0.0;
-  bool predict_ = false;     // in the first fixed step of an advance with a usable history
+  bool predict_ = false;  // in the first fixed step of an advance with a usable history
 };
 
 }  // namespace railcosim::dynamics::vehicle

@@ -1,4 +1,4 @@
-#include "vehicle/ButterworthLowPass.hpp"
+#include "dynamics_node/core/vehicle/ButterworthLowPass.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,8 +8,9 @@ namespace railcosim::dynamics::vehicle {
 
 ButterworthLowPass::ButterworthLowPass(double cutoff_Hz, double dt_s, int order) {
   if (!applies(cutoff_Hz, dt_s)) {
-    throw std::invalid_argument("ButterworthLowPass: the cut-off must lie between 0 and the "
-                                "Nyquist frequency 0.5/dt");
+    throw std::invalid_argument(
+        "ButterworthLowPass: the cut-off must lie between 0 and the "
+        "Nyquist frequency 0.5/dt");
   }
   if (order != 2 && order != 4) throw std::invalid_argument("ButterworthLowPass: order 2 or 4");
   count_ = static_cast<std::size_t>(order / 2);
@@ -18,9 +19,9 @@ ButterworthLowPass::ButterworthLowPass(double cutoff_Hz, double dt_s, int order)
   const double k = std::tan(pi * cutoff_Hz * dt_s);  // Ω_c dt / 2
   for (std::size_t i = 0; i < count_; ++i) {
     // H(s) = Ω_c² / (s² + (Ω_c/Q) s + Ω_c²) through the bilinear transform.
-    const double invQ = order == 2 ? std::sqrt(2.0)
-                                   : 2.0 * std::sin((2.0 * static_cast<double>(i) + 1.0) * pi /
-                                                    (2.0 * order));
+    const double invQ =
+        order == 2 ? std::sqrt(2.0)
+                   : 2.0 * std::sin((2.0 * static_cast<double>(i) + 1.0) * pi / (2.0 * order));
     const double a0 = 1.0 + invQ * k + k * k;
     Section& s = sections_[i];
     s.b0 = k * k / a0;

@@ -3,8 +3,8 @@
 #include <array>
 #include <string>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/CarStatistics.hpp"
+#include "dynamics_node/core/vehicle/CarStatistics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "vehicle/CarSummary.hpp"
-#include "vehicle/LateralStabilityMonitor.hpp"
-#include "vehicle/RunningStatistic.hpp"
-#include "vehicle/SafetyAssessment.hpp"
-#include "vehicle/SperlingWindows.hpp"
+#include "dynamics_node/core/vehicle/CarSummary.hpp"
+#include "dynamics_node/core/vehicle/LateralStabilityMonitor.hpp"
+#include "dynamics_node/core/vehicle/RunningStatistic.hpp"
+#include "dynamics_node/core/vehicle/SafetyAssessment.hpp"
+#include "dynamics_node/core/vehicle/SperlingWindows.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/CarSummary.hpp"
+#include "dynamics_node/core/vehicle/CarSummary.hpp"
 
 #include <ostream>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "vehicle/RideIndices.hpp"
+#include "dynamics_node/core/vehicle/RideIndices.hpp"
 
 namespace railcosim::dynamics::vehicle {
 
@@ -16,7 +16,7 @@ struct CarSummary {
   double maxAbsVerticalAcc_m_s2 = 0.0, rmsVerticalAcc_m_s2 = 0.0;  ///< mid-car floor
   double maxAbsLateralAcc_m_s2 = 0.0, rmsLateralAcc_m_s2 = 0.0;
   double maxAbsVerticalDisp_m = 0.0, maxAbsLateralDisp_m = 0.0;  ///< car-body CG
-  double maxDerailmentQuotient = 0.0, maxUnloadingRatio = 0.0;  ///< Q/P, ΔP/P over the 8 wheels
+  double maxDerailmentQuotient = 0.0, maxUnloadingRatio = 0.0;   ///< Q/P, ΔP/P over the 8 wheels
   /// Largest |Q_left + Q_right| of a wheelset [N] and its Prud'homme limit 10 kN + P0/3, P0 the
   /// static axle load (EN 14363 §7.6 / GB/T 5599 wheelset lateral force limit) [N].
   double maxWheelsetLateralForce_N = 0.0, wheelsetLateralLimit_N = 0.0;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "vehicle/IntegratorSettings.hpp"
+#include "dynamics_node/core/vehicle/IntegratorSettings.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

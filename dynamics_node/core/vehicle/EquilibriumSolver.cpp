@@ -1,4 +1,4 @@
-#include "vehicle/EquilibriumSolver.hpp"
+#include "dynamics_node/core/vehicle/EquilibriumSolver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <Eigen/LU>
 
-#include "vehicle/FdJacobian.hpp"
+#include "dynamics_node/core/vehicle/FdJacobian.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

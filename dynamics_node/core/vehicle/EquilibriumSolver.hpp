@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-#include "vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/FdJacobian.hpp"
+#include "dynamics_node/core/vehicle/FdJacobian.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/LateralStabilityMonitor.hpp"
+#include "dynamics_node/core/vehicle/LateralStabilityMonitor.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,10 +3,10 @@
 #include <optional>
 #include <string>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
-#include "vehicle/ButterworthLowPass.hpp"
-#include "vehicle/RideIndices.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "dynamics_node/core/vehicle/ButterworthLowPass.hpp"
+#include "dynamics_node/core/vehicle/RideIndices.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-#include "vehicle/AttachmentFrame.hpp"
+#include "dynamics_node/core/vehicle/AttachmentFrame.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

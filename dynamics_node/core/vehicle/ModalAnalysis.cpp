@@ -1,4 +1,4 @@
-#include "vehicle/ModalAnalysis.hpp"
+#include "dynamics_node/core/vehicle/ModalAnalysis.hpp"
 
 #include <algorithm>
 #include <cmath>

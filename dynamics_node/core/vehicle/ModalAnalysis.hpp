@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "vehicle/MultibodySystem.hpp"
-#include "vehicle/TrainLayout.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/TrainLayout.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
 
 #include <cmath>
 #include <stdexcept>

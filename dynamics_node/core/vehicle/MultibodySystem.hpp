@@ -6,13 +6,13 @@
 
 #include <Eigen/Core>
 
-#include "contact/WheelRailContact.hpp"
-#include "track/TrackIrregularity.hpp"
-#include "vehicle/AttachmentFrame.hpp"
-#include "vehicle/BumpStop.hpp"
-#include "vehicle/Bushing.hpp"
-#include "vehicle/MaxwellDamper.hpp"
-#include "vehicle/TorsionSpring.hpp"
+#include "dynamics_node/core/contact/WheelRailContact.hpp"
+#include "dynamics_node/core/track/TrackIrregularity.hpp"
+#include "dynamics_node/core/vehicle/AttachmentFrame.hpp"
+#include "dynamics_node/core/vehicle/BumpStop.hpp"
+#include "dynamics_node/core/vehicle/Bushing.hpp"
+#include "dynamics_node/core/vehicle/MaxwellDamper.hpp"
+#include "dynamics_node/core/vehicle/TorsionSpring.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/NewtonMatrixSolver.hpp"
+#include "dynamics_node/core/vehicle/NewtonMatrixSolver.hpp"
 
 #include <cmath>
 #include <stdexcept>

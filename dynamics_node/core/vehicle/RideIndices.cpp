@@ -1,9 +1,9 @@
-#include "vehicle/RideIndices.hpp"
+#include "dynamics_node/core/vehicle/RideIndices.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "vehicle/LateralStabilityMonitor.hpp"
+#include "dynamics_node/core/vehicle/LateralStabilityMonitor.hpp"
 
 namespace railcosim::dynamics::vehicle {
 namespace {

@@ -1,4 +1,4 @@
-#include "vehicle/SafetyAssessment.hpp"
+#include "dynamics_node/core/vehicle/SafetyAssessment.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,8 @@ namespace {
 std::size_t windowLength(double dt_s, double speed_mps) {
   const double travel = std::fabs(speed_mps) * dt_s;  // m per sample
   if (!(travel > 0.0)) return 1;
-  return std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(SafetyAssessment::kWindow_m / travel)));
+  return std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::lround(SafetyAssessment::kWindow_m / travel)));
 }
 
 }  // namespace

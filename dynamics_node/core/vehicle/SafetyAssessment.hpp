@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
-#include "vehicle/ButterworthLowPass.hpp"
-#include "vehicle/SlidingMean.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
+#include "dynamics_node/core/vehicle/ButterworthLowPass.hpp"
+#include "dynamics_node/core/vehicle/SlidingMean.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

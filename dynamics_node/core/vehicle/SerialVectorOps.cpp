@@ -1,4 +1,4 @@
-#include "vehicle/SerialVectorOps.hpp"
+#include "dynamics_node/core/vehicle/SerialVectorOps.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -11,8 +11,12 @@ namespace {
 // Length and data of a serial vector. Every operation below is element-wise or a sequential
 // reduction in index order: without -ffast-math the compiler keeps the order of the sums, so the
 // results are those of the library's serial kernels bit for bit.
-inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
-inline realtype* data(N_Vector v) { return NV_DATA_S(v); }
+inline sunindextype len(N_Vector v) {
+  return NV_LENGTH_S(v);
+}
+inline realtype* data(N_Vector v) {
+  return NV_DATA_S(v);
+}
 
 void linearSum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   const sunindextype n = len(x);

@@ -1,4 +1,4 @@
-#include "vehicle/SlidingMean.hpp"
+#include "dynamics_node/core/vehicle/SlidingMean.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/StateReader.hpp"
-#include "core/StateWriter.hpp"
+#include "common/core/StateReader.hpp"
+#include "common/core/StateWriter.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,4 +1,4 @@
-#include "vehicle/SperlingWindows.hpp"
+#include "dynamics_node/core/vehicle/SperlingWindows.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "vehicle/AttachmentFrame.hpp"
+#include "dynamics_node/core/vehicle/AttachmentFrame.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "track/SlabTrackParams.hpp"
+#include "dynamics_node/core/track/SlabTrackParams.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,10 +1,10 @@
-#include "vehicle/TrainBuilder.hpp"
+#include "dynamics_node/core/vehicle/TrainBuilder.hpp"
 
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 
-#include "track/MovingTrackSection.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
 
 namespace railcosim::dynamics::vehicle {
 namespace {

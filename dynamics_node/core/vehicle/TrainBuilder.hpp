@@ -3,11 +3,11 @@
 #include <memory>
 #include <optional>
 
-#include "contact/WheelRailContact.hpp"
-#include "track/MovingTrackSection.hpp"
-#include "vehicle/MultibodySystem.hpp"
-#include "vehicle/TrainLayout.hpp"
-#include "vehicle/TrainSpec.hpp"
+#include "dynamics_node/core/contact/WheelRailContact.hpp"
+#include "dynamics_node/core/track/MovingTrackSection.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/TrainLayout.hpp"
+#include "dynamics_node/core/vehicle/TrainSpec.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

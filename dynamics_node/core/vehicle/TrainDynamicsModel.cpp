@@ -1,4 +1,4 @@
-#include "vehicle/TrainDynamicsModel.hpp"
+#include "dynamics_node/core/vehicle/TrainDynamicsModel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "vehicle/EquilibriumSolver.hpp"
-#include "vehicle/FdJacobian.hpp"
-#include "vehicle/TrainBuilder.hpp"
+#include "dynamics_node/core/vehicle/EquilibriumSolver.hpp"
+#include "dynamics_node/core/vehicle/FdJacobian.hpp"
+#include "dynamics_node/core/vehicle/TrainBuilder.hpp"
 
 namespace railcosim::dynamics::vehicle {
 namespace {
@@ -230,7 +230,9 @@ void TrainDynamicsModel::setSpeed(double speed_mps) {
   relinearise();
 }
 
-std::vector<WheelRecord> TrainDynamicsModel::wheelForces() const { return derived().records; }
+std::vector<WheelRecord> TrainDynamicsModel::wheelForces() const {
+  return derived().records;
+}
 
 void TrainDynamicsModel::acceptStep(const core::StepInfo& step) {
   integrator_->commitStep();  // the stage predictor of the next step starts from this one

@@ -7,17 +7,17 @@
 
 #include <Eigen/Core>
 
-#include "core/CoupledModel.hpp"
-#include "track/TrackIrregularity.hpp"
-#include "vehicle/ArkodeIntegrator.hpp"
-#include "vehicle/CarStatistics.hpp"
-#include "vehicle/CarSummary.hpp"
-#include "vehicle/DynamicsSettings.hpp"
-#include "vehicle/MultibodySystem.hpp"
-#include "vehicle/RideIndices.hpp"
-#include "vehicle/TrainLayout.hpp"
-#include "vehicle/TrainSpec.hpp"
-#include "vehicle/WheelRailSetup.hpp"
+#include "common/core/CoupledModel.hpp"
+#include "dynamics_node/core/track/TrackIrregularity.hpp"
+#include "dynamics_node/core/vehicle/ArkodeIntegrator.hpp"
+#include "dynamics_node/core/vehicle/CarStatistics.hpp"
+#include "dynamics_node/core/vehicle/CarSummary.hpp"
+#include "dynamics_node/core/vehicle/DynamicsSettings.hpp"
+#include "dynamics_node/core/vehicle/MultibodySystem.hpp"
+#include "dynamics_node/core/vehicle/RideIndices.hpp"
+#include "dynamics_node/core/vehicle/TrainLayout.hpp"
+#include "dynamics_node/core/vehicle/TrainSpec.hpp"
+#include "dynamics_node/core/vehicle/WheelRailSetup.hpp"
 
 namespace railcosim::dynamics::vehicle {
 
@@ -126,7 +126,7 @@ class TrainDynamicsModel final : public core::DynamicsModel {
   // Accepted steps: channels of the last one, streamed statistics of all since the fade-in.
   std::vector<double> staticLoad_;
   std::vector<double> channels_;
-  std::vector<CarStatistics> stats_;  // per car, created at the first recorded step
+  std::vector<CarStatistics> stats_;   // per car, created at the first recorded step
   double stepDtOfStatistics_s_ = 0.0;  // the step size they were created with
   long acceptedSteps_ = 0;
   double fullyRampedTime_s_ = 0.0;

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "contact/CreepInput.hpp"
-#include "vehicle/TrackSpec.hpp"
-#include "vehicle/VehicleParams.hpp"
+#include "dynamics_node/core/contact/CreepInput.hpp"
+#include "dynamics_node/core/vehicle/TrackSpec.hpp"
+#include "dynamics_node/core/vehicle/VehicleParams.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -1,6 +1,6 @@
-#include "vehicle/WheelRailSetup.hpp"
+#include "dynamics_node/core/vehicle/WheelRailSetup.hpp"
 
-#include "profiles/ProfileCatalog.hpp"
+#include "dynamics_node/core/profiles/ProfileCatalog.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

@@ -2,11 +2,11 @@
 
 #include <memory>
 
-#include "contact/ContactGeometry.hpp"
-#include "contact/ContactTable.hpp"
-#include "contact/WheelRailContact.hpp"
-#include "profiles/Profile.hpp"
-#include "vehicle/TrainSpec.hpp"
+#include "dynamics_node/core/contact/ContactGeometry.hpp"
+#include "dynamics_node/core/contact/ContactTable.hpp"
+#include "dynamics_node/core/contact/WheelRailContact.hpp"
+#include "dynamics_node/core/profiles/Profile.hpp"
+#include "dynamics_node/core/vehicle/TrainSpec.hpp"
 
 namespace railcosim::dynamics::vehicle {
 

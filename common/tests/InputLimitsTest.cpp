@@ -5,19 +5,19 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "config/BoundedFile.hpp"
-#include "config/CaseDocument.hpp"
-#include "config/CaseOverrides.hpp"
-#include "config/ConfigError.hpp"
-#include "config/Excerpt.hpp"
-#include "config/InputLimits.hpp"
-#include "config/YamlStructureCheck.hpp"
+#include "common/config/BoundedFile.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseOverrides.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/Excerpt.hpp"
+#include "common/config/InputLimits.hpp"
+#include "common/config/YamlStructureCheck.hpp"
 
 namespace railcosim::config {
 namespace {
@@ -92,27 +92,31 @@ TEST(YamlStructureCheck, CaseTextLargerThanTheCapIsRefused) {
 }
 
 TEST_F(InputFiles, DevicesDirectoriesAndPipesAreRefusedWithoutReading) {
-  EXPECT_NE(errorOf([] { BoundedFile::read("/dev/zero", 100, "case file"); })
-                .find("'/dev/zero': the case file is a character device; allowed: a regular file"),
+  EXPECT_NE(errorOf([] {
+              BoundedFile::read("/dev/zero", 100, "case file");
+            }).find("'/dev/zero': the case file is a character device; allowed: a regular file"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { BoundedFile::read(dir_.string(), 100, "vehicle file"); })
-                .find("is a directory"),
+  EXPECT_NE(errorOf([&] {
+              BoundedFile::read(dir_.string(), 100, "vehicle file");
+            }).find("is a directory"),
             std::string::npos);
   const std::string fifo = (dir_ / "pipe").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // A FIFO with no writer: opening must not block, and it is refused.
   EXPECT_NE(errorOf([&] { BoundedFile::read(fifo, 100, "case file"); }).find("named pipe"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { BoundedFile::read((dir_ / "missing").string(), 100, "case file"); })
-                .find("No such file or directory"),
+  EXPECT_NE(errorOf([&] {
+              BoundedFile::read((dir_ / "missing").string(), 100, "case file");
+            }).find("No such file or directory"),
             std::string::npos);
 }
 
 TEST_F(InputFiles, SizeCapIsEnforced) {
   const std::string path = write("big.yaml", std::string(101, 'x'));
   EXPECT_EQ(BoundedFile::read(path, 101, "case file").size(), 101u);
-  EXPECT_NE(errorOf([&] { BoundedFile::read(path, 100, "case file"); })
-                .find("has 101 bytes; allowed: at most 100"),
+  EXPECT_NE(errorOf([&] {
+              BoundedFile::read(path, 100, "case file");
+            }).find("has 101 bytes; allowed: at most 100"),
             std::string::npos);
 }
 
@@ -130,8 +134,7 @@ TEST_F(InputFiles, AThousandEntryExtendsListIsRefusedAtOnce) {
   for (int i = 0; i < 1000; ++i) list += std::string(i ? ", " : "") + "base.yaml";
   const std::string path = write("case.yaml", list + "]\n");
   const std::string e = errorOf([&] { CaseDocument::fromFile(path); });
-  EXPECT_NE(e.find("extends: 1000 base files in the chain; allowed: at most 16"),
-            std::string::npos)
+  EXPECT_NE(e.find("extends: 1000 base files in the chain; allowed: at most 16"), std::string::npos)
       << e;
 }
 
@@ -160,8 +163,10 @@ TEST(Excerpt, LongValuesAreCutAndControlCharactersEscaped) {
 TEST(Excerpt, AHugeValueInACaseGivesAShortOneLineError) {
   const std::string text = "run:\n  dt_s: \"" + std::string(200000, '9') + "x\"\n";
   const std::string e = errorOf([&] {
-    CaseDocument::fromText(text, "c.yaml").root().child("run").getDouble("dt_s",
-                                                                          Bounds::positive());
+    CaseDocument::fromText(text, "c.yaml")
+        .root()
+        .child("run")
+        .getDouble("dt_s", Bounds::positive());
   });
   EXPECT_NE(e.find("c.yaml:2:9: run.dt_s"), std::string::npos) << e.substr(0, 200);
   EXPECT_LT(e.size(), 300u);

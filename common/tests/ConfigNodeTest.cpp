@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/ConfigError.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/ConfigError.hpp"
 
 namespace railcosim::config {
 namespace {

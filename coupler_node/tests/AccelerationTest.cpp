@@ -8,7 +8,7 @@
 #include "coupler_node/core/ConstantRelaxation.hpp"
 #include "coupler_node/core/IQNILSAcceleration.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 struct LinearProblem {
@@ -111,4 +111,4 @@ TEST(Acceleration, IqnIlsFilterDropsDependentColumns) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

@@ -3,7 +3,7 @@
 #include "coupler_node/core/DivergenceMonitor.hpp"
 #include "coupler_node/core/Predictor.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 Eigen::VectorXd v(double a) {
@@ -64,4 +64,4 @@ TEST(DivergenceMonitor, GrowthFactorAboveTheSmallestResidual) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

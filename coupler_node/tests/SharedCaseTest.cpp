@@ -6,25 +6,25 @@
 
 #include <gtest/gtest.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/CaseSchema.hpp"
-#include "config/ConfigError.hpp"
-#include "config/SharedCaseReader.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseSchema.hpp"
+#include "common/config/ConfigError.hpp"
+#include "common/config/SharedCaseReader.hpp"
 #include "coupler_node/config/CouplerConfigReader.hpp"
 #include "coupler_node/config/WholeCaseCheck.hpp"
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
 #include "examples/verification/VerificationConfigReader.hpp"
 #include "fluid_node/config/FluidCaseReader.hpp"
 
-namespace railcosim {
+namespace railcosim::coupler::config {
 namespace {
 
 std::string paperCase() {
   const std::string dir = std::string(RAILCOSIM_SOURCE_DIR) + "/cases/paper/";
-  return config::CaseDocument::fromFile(dir + "coupled_implicit.yaml").text();
+  return railcosim::config::CaseDocument::fromFile(dir + "coupled_implicit.yaml").text();
 }
 
-using Reader = std::function<void(const config::CaseDocument&)>;
+using Reader = std::function<void(const railcosim::config::CaseDocument&)>;
 
 struct NamedReader {
   std::string node;
@@ -33,17 +33,19 @@ struct NamedReader {
 
 std::vector<NamedReader> everyReader() {
   return {
-      {"coupler", [](const config::CaseDocument& d) { coupler::readCouplerSettings(d); }},
-      {"coupler --check", [](const config::CaseDocument& d) { coupler::WholeCaseCheck::run(d, {}); }},
-      {"fluid", [](const config::CaseDocument& d) { fluid::config::readFluidCase(d); }},
-      {"dynamics", [](const config::CaseDocument& d) { dynamics::config::readDynamicsCase(d); }},
+      {"coupler", [](const railcosim::config::CaseDocument& d) { readCouplerSettings(d); }},
+      {"coupler --check",
+       [](const railcosim::config::CaseDocument& d) { WholeCaseCheck::run(d, {}); }},
+      {"fluid", [](const railcosim::config::CaseDocument& d) { fluid::config::readFluidCase(d); }},
+      {"dynamics",
+       [](const railcosim::config::CaseDocument& d) { dynamics::config::readDynamicsCase(d); }},
   };
 }
 
 std::string errorOf(const Reader& r, const std::string& text) {
   try {
-    r(config::CaseDocument::fromText(text, "case.yaml"));
-  } catch (const config::ConfigError& e) {
+    r(railcosim::config::CaseDocument::fromText(text, "case.yaml"));
+  } catch (const railcosim::config::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -98,7 +100,7 @@ TEST(SharedCase, AnUnknownKeyInsideTrainCarsIsRefusedByEveryReader) {
   std::string e;
   try {
     verification::readVerificationSettings(verification, "v.yaml");
-  } catch (const config::ConfigError& ex) {
+  } catch (const railcosim::config::ConfigError& ex) {
     e = ex.what();
   }
   EXPECT_NE(e.find("train.cars[0].lenght_m: unknown key"), std::string::npos) << e;
@@ -156,11 +158,11 @@ TEST(SharedCase, UnknownKeysInEveryNestedSharedSectionAreRefusedByEveryNode) {
 }
 
 TEST(SharedCase, PaperCaseReadsToTheSameValuesEverywhere) {
-  const auto doc = config::CaseDocument::fromText(paperCase(), "paper");
-  const auto shared = config::SharedCaseReader::read(doc);
+  const auto doc = railcosim::config::CaseDocument::fromText(paperCase(), "paper");
+  const auto shared = railcosim::config::SharedCaseReader::read(doc);
   const auto fc = fluid::config::readFluidCase(doc);
   const auto dc = dynamics::config::readDynamicsCase(doc);
-  const auto cs = coupler::readCouplerSettings(doc);
+  const auto cs = readCouplerSettings(doc);
   EXPECT_DOUBLE_EQ(*shared.train.speed_m_s, 100.0);
   EXPECT_DOUBLE_EQ(fc.spec.train.speed_m_s, 100.0);
   EXPECT_DOUBLE_EQ(dc.train.speed_mps, 100.0);
@@ -179,19 +181,20 @@ TEST(CaseSchemaDoc, CaseFormatMdHoldsTheGeneratedSchema) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string doc = ss.str();
-  const std::string generated = config::CaseSchema::markdown();
+  const std::string generated = railcosim::config::CaseSchema::markdown();
   EXPECT_NE(doc.find(generated), std::string::npos)
       << "docs/case-format.md is out of date: replace its schema part with the output of "
          "`build/bin/coupler_node --print-schema`";
 }
 
 TEST(CaseSchemaDoc, EveryKeyHasAMeaningAndEveryDefaultIsAllowed) {
-  for (const auto& k : config::CaseSchema::keys()) {
+  for (const auto& k : railcosim::config::CaseSchema::keys()) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
-    if (k.kind == config::CaseKey::Kind::Number && !k.required && k.defaultNote.empty()) {
+    if (k.kind == railcosim::config::CaseKey::Kind::Number && !k.required &&
+        k.defaultNote.empty()) {
       EXPECT_TRUE(k.bounds.contains(k.defaultNumber)) << k.path;
     }
-    if (k.kind == config::CaseKey::Kind::Integer && !k.required) {
+    if (k.kind == railcosim::config::CaseKey::Kind::Integer && !k.required) {
       EXPECT_GE(k.defaultInt, k.minInt) << k.path;
       EXPECT_LE(k.defaultInt, k.maxInt) << k.path;
     }
@@ -199,4 +202,4 @@ TEST(CaseSchemaDoc, EveryKeyHasAMeaningAndEveryDefaultIsAllowed) {
 }
 
 }  // namespace
-}  // namespace railcosim
+}  // namespace railcosim::coupler::config

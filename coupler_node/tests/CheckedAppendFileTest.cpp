@@ -14,10 +14,10 @@
 #include "coupler_node/core/AtomicFile.hpp"
 #include "coupler_node/core/ResultsWriteError.hpp"
 #include "coupler_node/core/SpaceReserve.hpp"
-#include "support/FileSizeLimit.hpp"
-#include "support/ProcessRunner.hpp"
+#include "tests/support/FileSizeLimit.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -144,4 +144,4 @@ TEST_F(CheckedFiles, AReserveThatCannotBeMadeFailsNamingItsFile) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core

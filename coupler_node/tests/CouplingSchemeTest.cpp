@@ -8,24 +8,24 @@
 
 #include <gtest/gtest.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/CaseOverrides.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseOverrides.hpp"
 #include "coupler_node/config/CouplerConfigReader.hpp"
 #include "coupler_node/core/CouplingError.hpp"
 #include "coupler_node/core/CouplingScheme.hpp"
 #include "examples/verification/AddedMassFluidModel.hpp"
 #include "examples/verification/StructureModel.hpp"
 #include "examples/verification/VerificationConfigReader.hpp"
-#include "support/AnalyticOscillator.hpp"
-#include "support/InProcessTransport.hpp"
+#include "tests/support/AnalyticOscillator.hpp"
+#include "tests/support/InProcessTransport.hpp"
 
-namespace railcosim {
+namespace railcosim::coupler::core {
 namespace {
 
 struct CoupledRun {
   verification::VerificationSettings problem;
-  coupler::CouplerSettings settings;
-  std::vector<coupler::StepReport> steps;
+  CouplerSettings settings;
+  std::vector<StepReport> steps;
   double meanIterations() const {
     double s = 0;
     for (const auto& r : steps) s += r.iterations;
@@ -34,17 +34,17 @@ struct CoupledRun {
 };
 
 CoupledRun runCase(const std::string& file, const std::vector<std::string>& overrides) {
-  const auto base = config::CaseDocument::fromFile(std::string(RAILCOSIM_SOURCE_DIR) +
-                                                   "/cases/verification/" + file);
-  const auto doc =
-      config::CaseDocument::fromText(config::applyOverrides(base.text(), file, overrides), file);
+  const auto base = railcosim::config::CaseDocument::fromFile(std::string(RAILCOSIM_SOURCE_DIR) +
+                                                              "/cases/verification/" + file);
+  const auto doc = railcosim::config::CaseDocument::fromText(
+      railcosim::config::applyOverrides(base.text(), file, overrides), file);
   CoupledRun run;
-  run.settings = coupler::readCouplerSettings(doc);
+  run.settings = config::readCouplerSettings(doc);
   run.problem = verification::readVerificationSettings(doc.text(), file);
   verification::AddedMassFluidModel fluid(run.problem);
   verification::StructureModel structure(run.problem);
   testing::InProcessTransport transport(fluid, structure);
-  coupler::CouplingScheme scheme(run.settings, transport);
+  CouplingScheme scheme(run.settings, transport);
   scheme.initialize(structure.outputs(), fluid.outputs());
   for (unsigned n = 0; n < run.settings.steps(); ++n) run.steps.push_back(scheme.advance(n));
   return run;
@@ -144,7 +144,7 @@ TEST(CouplingScheme, StrongAddedMassPlainIterationDiverges) {
   try {
     runCase("added_mass_strong.yaml", {});
     FAIL() << "constant relaxation 1 with ma/m = 2 must diverge";
-  } catch (const coupler::CouplingError& e) {
+  } catch (const CouplingError& e) {
     EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
   }
 }
@@ -187,4 +187,4 @@ TEST(CouplingScheme, OneWayAppliesTheLoadsOfTheNominalMotion) {
 }
 
 }  // namespace
-}  // namespace railcosim
+}  // namespace railcosim::coupler::core

@@ -2,9 +2,9 @@
 // participants' writers are admitted; a refused participant is reported once.
 #include <gtest/gtest.h>
 
-#include "dds/TrustedSenders.hpp"
+#include "common/dds/TrustedSenders.hpp"
 
-namespace railcosim::testing {
+namespace railcosim::dds {
 namespace {
 
 using dds::TrustedSenders;
@@ -40,4 +40,4 @@ TEST(TrustedSenders, ReportsARefusedParticipantOncePerTopicWhateverItsWriter) {
 }
 
 }  // namespace
-}  // namespace railcosim::testing
+}  // namespace railcosim::dds

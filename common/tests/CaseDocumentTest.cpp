@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "config/CaseDocument.hpp"
-#include "config/CaseOverrides.hpp"
-#include "config/ConfigError.hpp"
+#include "common/config/CaseDocument.hpp"
+#include "common/config/CaseOverrides.hpp"
+#include "common/config/ConfigError.hpp"
 
 namespace railcosim::config {
 namespace {

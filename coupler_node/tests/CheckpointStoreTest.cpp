@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "support/ProcessRunner.hpp"
+#include "tests/support/ProcessRunner.hpp"
 
-namespace railcosim::coupler {
+namespace railcosim::coupler::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,7 +20,7 @@ void put(CheckpointStore& store, std::uint32_t step) {
   CheckpointRecord r;
   r.step = step;
   r.time_s = 0.001 * (step + 1);
-  store.write(r, [](core::StateWriter& w) { w.put("scheme.x", 1.0); });
+  store.write(r, [](railcosim::core::StateWriter& w) { w.put("scheme.x", 1.0); });
 }
 
 TEST(CheckpointStore, FilesOfAnotherCaseAreNeitherCountedNorPruned) {
@@ -61,4 +61,4 @@ TEST(CheckpointStore, ClearAndRemoveAfterDeleteTheFiles) {
 }
 
 }  // namespace
-}  // namespace railcosim::coupler
+}  // namespace railcosim::coupler::core
