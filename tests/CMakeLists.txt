@@ -45,6 +45,13 @@ if(TARGET dynamics_node AND TARGET fluid_node)
                        PROPERTIES LABELS process TIMEOUT 300)
 endif()
 
+# The structural rules of docs/architecture.md §2 (issue #17): one include root, physics cores
+# free of DDS/yaml-cpp/CLI/logging and of other layers, one namespace per folder.
+add_test(NAME architecture_rules
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/architecture/check_architecture.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture_rules PROPERTIES LABELS unit TIMEOUT 60)
+
 # Hostile case files (issue #13): a seeded fuzzer over the real cases and the named hazards, each
 # run through every node's --check under a wall-time and a memory cap (python3 + PyYAML).
 if(TARGET dynamics_node AND TARGET fluid_node)
