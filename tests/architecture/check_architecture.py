@@ -11,13 +11,19 @@ import subprocess
 import sys
 
 root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
-files = subprocess.run(["git", "-C", root, "ls-files", "*.cpp", "*.hpp"], capture_output=True,
-                       text=True, check=True).stdout.split()
-if not files:  # not a git checkout (e.g. a source tarball): walk the tree
-    for dp, _, fn in os.walk(root):
-        if "/build" in dp or "/." in dp:
+try:
+    listed = subprocess.run(["git", "-C", root, "ls-files", "*.cpp", "*.hpp"], capture_output=True,
+                            text=True)
+    files = listed.stdout.split() if listed.returncode == 0 else []
+except OSError:  # no git on this machine
+    files = []
+if not files:  # not a git checkout (a source tarball, an export): walk the tree
+    for dp, dn, fn in os.walk(root):
+        rel = os.path.relpath(dp, root)
+        dn[:] = [d for d in dn if not d.startswith(".") and not d.startswith("build")]
+        if rel.startswith("build"):
             continue
-        files += [os.path.relpath(os.path.join(dp, f), root) for f in fn if f.endswith((".cpp", ".hpp"))]
+        files += [os.path.normpath(os.path.join(rel, f)) for f in fn if f.endswith((".cpp", ".hpp"))]
 
 # Folders with their own include root and namespace on purpose (docs/architecture.md §2).
 OWN_ROOT = ("simple_dynamics_node/", "openfoam_fluid_node/foam/")
