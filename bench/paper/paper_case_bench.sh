@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
 # Wall time of the full coupled paper case (cases/paper/coupled_implicit.yaml: 3 cars, 360 km/h,
 # 480 m tunnel, 7562 steps of 1 ms, implicit IQN-ILS) with the three real nodes on this machine:
-# today's default path (the case as written, serial scheme) and the candidate fast path (the
-# same case with coupling.scheme=parallel: fluid and dynamics work in the same sub-iteration; not
-# faster on a loaded machine today, docs/performance.md §3), run in turn
+# today's default path (the case as written, serial scheme) and a candidate fast path, run in turn
 # A B A B ... in the same call so that the ratio is measured back to back on a shared machine.
 # Prints each run's wall, the median walls and the median of the pairwise ratios, the mean
 # sub-iterations per step and the unconverged steps. Target (issue #16): a fast path in 7.5 s
 # or less on 2 cores, mean sub-iterations <= 2.2, 0 unconverged steps (docs/performance.md).
 #
-#   paper_case_bench.sh [CASE.yaml] [--pairs N] [--set KEY=VALUE]...
+#   paper_case_bench.sh [CASE.yaml] [--pairs N] [--candidate accept_on_loads|parallel]
+#                       [--set KEY=VALUE]...
+#
+# Candidates (docs/performance.md §3): accept_on_loads (default; coupling.accept_on_loads=true:
+# the serial scheme accepts on the fluid's check of the dynamics' answer, one dynamics advance
+# fewer per step) or parallel (coupling.scheme=parallel: fluid and dynamics in the same
+# sub-iteration; not faster on a loaded machine).
 #
 # --set is passed to both paths (e.g. --set dynamics.track.model=slab, --set run.t_end_s=1.5).
 set -euo pipefail
@@ -17,15 +21,23 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 case_file="$repo/cases/paper/coupled_implicit.yaml"
 pairs=2
+candidate=accept_on_loads
 sets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --pairs) pairs="$2"; shift 2 ;;
+    --candidate) candidate="$2"; shift 2 ;;
     --set) sets+=("--set" "$2"); shift 2 ;;
     -*) echo "paper_case_bench.sh: unknown option '$1'" >&2; exit 2 ;;
     *) case_file="$1"; shift ;;
   esac
 done
+case "$candidate" in
+  accept_on_loads) candidate_set="coupling.accept_on_loads=true" ;;
+  parallel) candidate_set="coupling.scheme=parallel" ;;
+  *) echo "paper_case_bench.sh: --candidate must be accept_on_loads or parallel, got '$candidate'" >&2
+     exit 2 ;;
+esac
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
@@ -46,12 +58,12 @@ run_one() {
 
 for i in $(seq 1 "$pairs"); do
   run_one default "$i"
-  run_one fast "$i" --set coupling.scheme=parallel
+  run_one fast "$i" --set "$candidate_set"
 done
 
-/usr/bin/python3 - "$tmp" "$pairs" <<'PY'
+/usr/bin/python3 - "$tmp" "$pairs" "$candidate" <<'PY'
 import csv, json, statistics, sys
-tmp, pairs = sys.argv[1], int(sys.argv[2])
+tmp, pairs, candidate = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 target = 7.5
 
 def read(name, i):
@@ -69,7 +81,7 @@ def read(name, i):
 runs = {k: [read(k, i) for i in range(1, pairs + 1)] for k in ("default", "fast")}
 print(f"{'path':<26} {'steps':>6} {'mean sub-it.':>12} {'unconv.':>8} {'fluid ms':>9} "
       f"{'dyn. ms':>8} {'coupl. ms':>9} {'wall s (median)':>16} {'target s':>9}")
-label = {"default": "default (serial)", "fast": "candidate (parallel)"}
+label = {"default": "default (serial)", "fast": f"candidate ({candidate})"}
 for k, rs in runs.items():
     r0 = rs[0]
     med = lambda f: statistics.median(r[f] for r in rs)

@@ -75,6 +75,7 @@ struct CouplingSection {
   ToleranceSection loads;
   int minIterations = 1;
   int maxIterations = 50;
+  bool acceptOnLoads = false;
   std::string predictor = "linear";
   double divergenceGrowthFactor = 1e4;
   int divergenceGrowthIterations = 5;

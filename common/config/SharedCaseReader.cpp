@@ -144,6 +144,11 @@ CouplingSection readCoupling(const ConfigNode& c, const RunSection& run) {
     c.fail("min_iterations",
            "must not exceed coupling.max_iterations (" + std::to_string(s.maxIterations) + ")");
   }
+  s.acceptOnLoads = c.boolean("accept_on_loads");
+  if (s.acceptOnLoads && (s.mode != "implicit" || s.scheme != "serial")) {
+    c.fail("accept_on_loads", "needs coupling.mode implicit and coupling.scheme serial (got " +
+                                  s.mode + ", " + s.scheme + ")");
+  }
   s.kinematics = readTolerance(c, "kinematics_tolerance", tolerance);
   s.loads = readTolerance(c, "loads_tolerance", tolerance);
   s.predictor = c.choice("predictor");

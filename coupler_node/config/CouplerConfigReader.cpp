@@ -35,6 +35,7 @@ core::CouplerSettings readCouplerSettings(const railcosim::config::CaseDocument&
   s.acceleration.filterEpsilon = c.iqnFilterEpsilon;
   s.convergence.maxIterations = c.maxIterations;
   s.convergence.minIterations = c.minIterations;
+  s.convergence.acceptOnLoads = c.acceptOnLoads;
   s.convergence.kinematics.relative = c.kinematics.relative;
   s.convergence.kinematics.absolute = c.kinematics.absolute;
   s.convergence.loads.relative = c.loads.relative;

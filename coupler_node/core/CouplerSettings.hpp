@@ -35,6 +35,10 @@ struct ConvergenceSettings {
   QuantityTolerance loads;
   int minIterations = 1;
   int maxIterations = 50;
+  /// coupling.accept_on_loads (serial implicit): accept a step once the fluid's answer to the
+  /// dynamics' last motion changes the loads by less than the loads tolerance (estimated along
+  /// the last update), without another dynamics advance (docs/protocol.md §4).
+  bool acceptOnLoads = false;
 };
 
 struct AccelerationSettings {

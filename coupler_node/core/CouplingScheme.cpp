@@ -1,6 +1,7 @@
 #include "coupler_node/core/CouplingScheme.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "coupler_node/core/AitkenAcceleration.hpp"
@@ -190,6 +191,7 @@ StepReport CouplingScheme::advanceSerial(const railcosim::core::StepInfo& info) 
   divergence_.beginStep();
   Eigen::VectorXd x = kinematicsPredictor_.predict();
   Eigen::VectorXd previousLoads;
+  Eigen::VectorXd previousX, previousH;  // the last iterate and the dynamics' answer to it
   const int maxIt = settings_.convergence.maxIterations;
   for (int k = 0; k < maxIt; ++k) {
     railcosim::core::StepInfo it = info;
@@ -198,6 +200,10 @@ StepReport CouplingScheme::advanceSerial(const railcosim::core::StepInfo& info) 
     transport_.sendKinematics(it, railcosim::core::toKinematics(x));
     r.loads = transport_.receiveLoads(it);
     const double wf = secondsSince(tf);
+    if (k > 0 && settings_.convergence.acceptOnLoads &&
+        acceptOnLoads(r, k, wf, LastIterate{previousX, previousH, previousLoads}, x, wK, wL)) {
+      break;
+    }
     const auto td = Clock::now();
     transport_.sendLoads(it, r.loads);
     r.kinematics = transport_.receiveKinematics(it);
@@ -219,10 +225,43 @@ StepReport CouplingScheme::advanceSerial(const railcosim::core::StepInfo& info) 
       rec.loads = loadsMeasure_.measure(l - previousLoads, l, wL);
     }
     previousLoads = l;
+    previousX = x;
+    previousH = h;
     if (closeIteration(r, rec, info, rec.kinematics.relative, x, h)) break;
   }
   acceleration_->endStep();
   return r;
+}
+
+bool CouplingScheme::acceptOnLoads(StepReport& r, int k, double wallFluid_s,
+                                   const LastIterate& last, const Eigen::VectorXd& x,
+                                   const Eigen::VectorXd& wK, const Eigen::VectorXd& wL) {
+  if (k + 1 < settings_.convergence.minIterations) return false;
+  // The dynamics answered L_{k-1} = F(x_{k-1}) with h_{k-1}; the fixed point needs
+  // F(h_{k-1}) = L_{k-1}. The fluid has just given L_k = F(x_k) with x_k - x_{k-1} along the
+  // update, so to first order F(h_{k-1}) - L_{k-1} = (L_k - L_{k-1}) |h_{k-1} - x_{k-1}| /
+  // |x_k - x_{k-1}| (block-scaled norms; exact for a fluid linear in the motion when the update
+  // points at h_{k-1}, as a relaxed or a one-mode quasi-Newton update does).
+  const double moved = (x - last.x).cwiseProduct(wK).norm();
+  if (!(moved > 0.0)) return false;  // no update to estimate along
+  const double gap = (last.h - last.x).cwiseProduct(wK).norm();
+  const Eigen::VectorXd l = railcosim::core::flatten(r.loads);
+  IterationRecord rec;
+  rec.iteration = static_cast<unsigned>(k);
+  rec.wallFluid_s = wallFluid_s;
+  rec.loads = loadsMeasure_.measure((l - last.loads) * (gap / moved), last.loads, wL);
+  if (!rec.loads.converged || !std::isfinite(rec.loads.relative)) return false;
+  // Accepted: the dynamics keeps its answer to L_{k-1}, and the results report it with those
+  // loads. The kinematics columns say how far the fluid's last input x_k lies from that answer.
+  rec.kinematics = kinematicsMeasure_.measure(last.h - x, last.h, wK);
+  r.loads = railcosim::core::toLoads(last.loads);
+  r.wallFluid_s += wallFluid_s;
+  r.iterations = static_cast<unsigned>(k + 1);
+  r.converged = true;
+  rec.omega = acceleration_->omega();
+  rec.columns = acceleration_->columns();
+  r.records.push_back(rec);
+  return true;
 }
 
 StepReport CouplingScheme::advanceParallel(const railcosim::core::StepInfo& info) {

@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include <Eigen/Core>
+
 #include "coupler_node/core/Acceleration.hpp"
 #include "coupler_node/core/ConvergenceMeasure.hpp"
 #include "coupler_node/core/CouplerSettings.hpp"
@@ -37,6 +39,18 @@ class CouplingScheme {
  private:
   StepReport advanceSinglePass(const railcosim::core::StepInfo& info);
   StepReport advanceSerial(const railcosim::core::StepInfo& info);
+  /// The previous sub-iteration of a serial step: iterate, the dynamics' answer, its loads.
+  struct LastIterate {
+    const Eigen::VectorXd& x;
+    const Eigen::VectorXd& h;
+    const Eigen::VectorXd& loads;
+  };
+  /// coupling.accept_on_loads: after the fluid answered iterate k > 0, accepts the step (r gets
+  /// the dynamics' answer to iterate k-1 and the loads it used) when the estimated loads
+  /// residual of the fixed point is below the loads tolerance; false: iterate on as usual.
+  bool acceptOnLoads(StepReport& r, int k, double wallFluid_s, const LastIterate& last,
+                     const Eigen::VectorXd& x, const Eigen::VectorXd& wK,
+                     const Eigen::VectorXd& wL);
   StepReport advanceParallel(const railcosim::core::StepInfo& info);
   void finishStep(StepReport& report, const railcosim::core::StepInfo& info);
   /// Divergence check, convergence test and (unless done) the next iterate x for sub-iteration

@@ -152,6 +152,13 @@ TEST(CouplerConfigReader, EachBadKeyGivesAnErrorNamingTheKey) {
       {kRun + c + "max_iterations: 0}\n" + kTrain, "coupling.max_iterations: value '0' is out"},
       {kRun + c + "min_iterations: 4, max_iterations: 3}\n" + kTrain,
        "coupling.min_iterations: must not exceed coupling.max_iterations (3)"},
+      {kRun + c + "scheme: parallel, accept_on_loads: true}\n" + kTrain,
+       "coupling.accept_on_loads: needs coupling.mode implicit and coupling.scheme serial (got "
+       "implicit, parallel)"},
+      {kRun + "coupling: {mode: explicit, accept_on_loads: true}\n" + kTrain,
+       "coupling.accept_on_loads: needs coupling.mode implicit and coupling.scheme serial (got "
+       "explicit, serial)"},
+      {kRun + c + "accept_on_loads: maybe}\n" + kTrain, "coupling.accept_on_loads"},
       {kRun + c + "tolerance: -1}\n" + kTrain, "coupling.tolerance: value '-1' is out of range"},
       {kRun + c + "iqn_ils: {max_colums: 3}}\n" + kTrain,
        "coupling.iqn_ils.max_colums: unknown key 'max_colums'"},

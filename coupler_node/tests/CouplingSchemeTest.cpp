@@ -26,6 +26,8 @@ struct CoupledRun {
   verification::VerificationSettings problem;
   CouplerSettings settings;
   std::vector<StepReport> steps;
+  int fluidSolves = 0;     ///< fluid advances of the whole run
+  int dynamicsSolves = 0;  ///< dynamics advances of the whole run
   double meanIterations() const {
     double s = 0;
     for (const auto& r : steps) s += r.iterations;
@@ -47,6 +49,8 @@ CoupledRun runCase(const std::string& file, const std::vector<std::string>& over
   CouplingScheme scheme(run.settings, transport);
   scheme.initialize(structure.outputs(), fluid.outputs());
   for (unsigned n = 0; n < run.settings.steps(); ++n) run.steps.push_back(scheme.advance(n));
+  run.fluidSolves = transport.fluidSolves;
+  run.dynamicsSolves = transport.dynamicsSolves;
   return run;
 }
 
@@ -184,6 +188,56 @@ TEST(CouplingScheme, OneWayAppliesTheLoadsOfTheNominalMotion) {
   // The added-mass fluid on the nominal (zero) motion gives zero load: the structure alone.
   const CoupledRun run = runCase("added_mass_implicit.yaml", {"coupling.mode=one_way"});
   for (const auto& r : run.steps) EXPECT_EQ(r.loads[1].force.norm(), 0.0);
+}
+
+// coupling.accept_on_loads (docs/protocol.md §4): the serial scheme accepts once the fluid's
+// answer to the dynamics' last motion moves the loads by less than the loads tolerance. On the
+// added-mass problem the loads do depend on the motion, so it must still iterate to the same
+// fixed point: the monolithic Newmark solution within the same 1e-6 as the default path.
+TEST(CouplingScheme, AcceptOnLoadsReproducesMonolithicNewmark) {
+  const CoupledRun run = runCase("added_mass_implicit.yaml", {"coupling.accept_on_loads=true"});
+  EXPECT_LE(monolithicError(run), 1e-6);
+  for (const auto& r : run.steps) ASSERT_TRUE(r.converged) << "step " << r.step;
+  const CoupledRun strong = runCase(
+      "added_mass_strong.yaml", {"coupling.accept_on_loads=true", "coupling.acceleration=iqn_ils",
+                                 "coupling.relaxation=0.3"});
+  EXPECT_LE(monolithicError(strong), 1e-6);
+  for (const auto& r : strong.steps) ASSERT_TRUE(r.converged) << "strong, step " << r.step;
+  // Where the accept on the loads ends a step, the fluid's check of the dynamics' answer replaces
+  // a dynamics advance; the default path needs one more dynamics advance in those steps.
+  const CoupledRun plain = runCase("added_mass_implicit.yaml", {});
+  std::cout << "added mass ma/m = 0.5, fluid/dynamics advances: default " << plain.fluidSolves
+            << "/" << plain.dynamicsSolves << ", accept_on_loads " << run.fluidSolves << "/"
+            << run.dynamicsSolves << "\n";
+  EXPECT_EQ(plain.dynamicsSolves, plain.fluidSolves);
+  EXPECT_LT(run.dynamicsSolves, run.fluidSolves);
+  EXPECT_LT(run.dynamicsSolves, plain.dynamicsSolves);
+}
+
+// Loads that ignore the motion (no added mass, damping or stiffness: the forcing alone) make
+// the dynamics' first answer the fixed point: one dynamics advance per step, and the same bits
+// as the default path, which needs several sub-iterations to see it.
+TEST(CouplingScheme, AcceptOnLoadsTakesOneDynamicsAdvanceWhenTheLoadsIgnoreTheMotion) {
+  const std::vector<std::string> decoupled = {"verification.added_mass=[0, 0, 0, 0, 0, 0]",
+                                              "verification.added_damping=[0, 0, 0, 0, 0, 0]",
+                                              "verification.added_stiffness=[0, 0, 0, 0, 0, 0]"};
+  std::vector<std::string> withAccept = decoupled;
+  withAccept.push_back("coupling.accept_on_loads=true");
+  const CoupledRun plain = runCase("added_mass_implicit.yaml", decoupled);
+  const CoupledRun accept = runCase("added_mass_implicit.yaml", withAccept);
+  ASSERT_EQ(plain.steps.size(), accept.steps.size());
+  EXPECT_EQ(accept.dynamicsSolves, static_cast<int>(accept.steps.size()));
+  EXPECT_EQ(accept.fluidSolves, 2 * static_cast<int>(accept.steps.size()));
+  EXPECT_GT(plain.dynamicsSolves, 2 * static_cast<int>(plain.steps.size()) - 1);
+  for (std::size_t n = 0; n < plain.steps.size(); ++n) {
+    ASSERT_TRUE(accept.steps[n].converged) << "step " << n;
+    for (std::size_t b = 0; b < plain.steps[n].kinematics.size(); ++b) {
+      for (int j = 0; j < 6; ++j) {
+        ASSERT_EQ(accept.steps[n].kinematics[b].pos[j], plain.steps[n].kinematics[b].pos[j])
+            << "step " << n << " body " << b << " dof " << j;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -122,28 +122,47 @@ TEST(PaperCaseOpenAir, OneWayRunOnIdealTrackStartsAndStaysAtRest) {
 // case over the shortened window, on both track models: every column of the timeseries within
 // the coupling tolerance (coupling.tolerance 1e-6) of the column's largest magnitude, every step
 // converged in both runs. Measured: 3e-7 at most (the head car's floor lateral accelerations).
-void expectParallelMatchesSerial(const fs::path& dir, const std::string& trackModel) {
-  auto run = [&](const std::string& scheme) {
-    const std::string out = (dir / (trackModel + "_" + scheme)).string();
+// A candidate path against the serial reference on the shortened paper case (0.3 s), column
+// by column: every motion column within motionTolerance and every load column (forces and
+// moments, the coupler's and the fluid's channels) within loadsTolerance of its largest value.
+struct Candidate {
+  std::string name;
+  std::string set;  ///< the --set that selects it
+  double motionTolerance;
+  double loadsTolerance;
+};
+
+bool isLoadColumn(const std::string& name) {
+  for (const char* end : {"_fx_n", "_fy_n", "_fz_n", "_mx_nm", "_my_nm", "_mz_nm"}) {
+    const std::string e(end);
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
+      return true;
+  }
+  return false;
+}
+
+void expectCandidateMatchesSerial(const fs::path& dir, const std::string& trackModel,
+                                  const Candidate& candidate) {
+  auto run = [&](const std::string& name, const std::string& set) {
+    const std::string out = (dir / (trackModel + "_" + name)).string();
     const auto r =
         runCommand("RAILCOSIM_BIN=" + std::string(RAILCOSIM_BIN_DIR) + " " + runCase() + " " +
                        sourceDir() + "/cases/paper/coupled_implicit.yaml --quiet --domain " +
                        std::to_string(randomDomain()) + " --output " + out +
                        " --set run.t_end_s=0.3 --set dynamics.track.model=" + trackModel +
-                       " --set coupling.scheme=" + scheme,
+                       (set.empty() ? "" : " --set " + set),
                    240);
     EXPECT_EQ(r.exitCode, 0) << r.output;
     for (double c : CsvTable::read(out + "/iterations.csv").values("converged")) {
-      EXPECT_EQ(c, 1.0) << scheme;
+      EXPECT_EQ(c, 1.0) << name;
     }
     return CsvTable::read(out + "/timeseries.csv");
   };
-  const auto serial = run("serial");
-  const auto parallel = run("parallel");
-  ASSERT_EQ(serial.header, parallel.header);
+  const auto serial = run("serial", "");
+  const auto other = run(candidate.name, candidate.set);
+  ASSERT_EQ(serial.header, other.header);
   ASSERT_EQ(serial.rows.size(), 301u);
-  ASSERT_EQ(parallel.rows.size(), serial.rows.size());
-  const double tolerance = 1.0e-6;  // coupling.tolerance of the case
+  ASSERT_EQ(other.rows.size(), serial.rows.size());
   std::size_t compared = 0;
   for (std::size_t c = 0; c < serial.header.size(); ++c) {
     const std::string& name = serial.header[c];
@@ -152,12 +171,23 @@ void expectParallelMatchesSerial(const fs::path& dir, const std::string& trackMo
     for (const auto& row : serial.rows) scale = std::max(scale, std::abs(row[c]));
     double worst = 0.0;
     for (std::size_t i = 0; i < serial.rows.size(); ++i) {
-      worst = std::max(worst, std::abs(parallel.rows[i][c] - serial.rows[i][c]));
+      worst = std::max(worst, std::abs(other.rows[i][c] - serial.rows[i][c]));
     }
-    EXPECT_LE(worst, tolerance * std::max(scale, 1e-12)) << name << " (scale " << scale << ")";
+    const double tolerance =
+        isLoadColumn(name) ? candidate.loadsTolerance : candidate.motionTolerance;
+    EXPECT_LE(worst, tolerance * std::max(scale, 1e-12))
+        << candidate.name << ": " << name << " (scale " << scale << ")";
     ++compared;
   }
   EXPECT_GT(compared, 200u);
+}
+
+// The parallel scheme converges to the same fixed point: every column within the case's
+// coupling.tolerance (1e-6) of its largest value.
+const Candidate kParallel{"parallel", "coupling.scheme=parallel", 1.0e-6, 1.0e-6};
+
+void expectParallelMatchesSerial(const fs::path& dir, const std::string& trackModel) {
+  expectCandidateMatchesSerial(dir, trackModel, kParallel);
 }
 
 TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnRigidTrack) {
@@ -169,6 +199,21 @@ TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnRigidTrack) {
 TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnSlabTrack) {
   const fs::path dir = freshDir("parallel_slab");
   expectParallelMatchesSerial(dir, "slab");
+  fs::remove_all(dir);
+}
+
+// coupling.accept_on_loads (docs/performance.md §3): the dynamics keeps its answer to the loads
+// of the predicted motion. Motions: within 5e-6 of their largest value — the dynamics' answers to
+// loads 1e-8 apart differ by its Newton convergence (rel_tol 1e-6), measured 2.2e-6 in the tail
+// pitch (not the 1e-6 of the parallel path). Loads: within 2e-3 — the side forces are small in
+// the block-scaled loads norm of the tolerance, and the predicted motion's side force differs
+// from the fixed point's by the predictor's error (2.3e-3 relative) times its sensitivity to the
+// lateral motion, measured 8.1e-4 (head fy). The kinematics agree, the reported loads are those
+// the dynamics used.
+TEST(PaperCaseAcceptOnLoads, MatchesSerialReferenceOnSlabTrack) {
+  const fs::path dir = freshDir("accept_on_loads_slab");
+  expectCandidateMatchesSerial(
+      dir, "slab", {"accept_on_loads", "coupling.accept_on_loads=true", 5.0e-6, 2.0e-3});
   fs::remove_all(dir);
 }
 
