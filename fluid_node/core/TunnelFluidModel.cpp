@@ -103,8 +103,8 @@ void TunnelFluidModel::advance(const railcosim::core::StepInfo& step) {
 void TunnelFluidModel::advanceFlowTo(double tEnd) {
   // advance() starts from the checkpoint (a restored or a just saved one), so a kept end state
   // of the same end time is the flow this advance would compute.
-  if (hasFlowAtStepEnd_ && flowAtStepEnd_->time_s == tEnd) {
-    flow_->setState(*flowAtStepEnd_);
+  if (hasFlowAtStepEnd_ && flowAtStepEnd_.time_s == tEnd) {
+    flow_->setState(flowAtStepEnd_);
     return;
   }
   flow_->advanceTo(tEnd);

@@ -84,7 +84,7 @@ class TunnelFluidModel final : public railcosim::core::FluidModel {
   /// depends on the nominal train path only, not on the applied kinematics (docs/fluid.md), so
   /// a redo of the step (a coupling sub-iteration) takes it instead of advancing again — the
   /// same bits at a copy's cost. Cleared by saveCheckpoint (a new step) and restoreState.
-  std::optional<TunnelFlowSolver::State> flowAtStepEnd_;
+  TunnelFlowSolver::State flowAtStepEnd_;
   bool hasFlowAtStepEnd_ = false;
   bool hasCheckpoint_ = false;
   std::vector<double> channels_;

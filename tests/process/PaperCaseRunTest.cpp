@@ -186,19 +186,15 @@ void expectCandidateMatchesSerial(const fs::path& dir, const std::string& trackM
 // coupling.tolerance (1e-6) of its largest value.
 const Candidate kParallel{"parallel", "coupling.scheme=parallel", 1.0e-6, 1.0e-6};
 
-void expectParallelMatchesSerial(const fs::path& dir, const std::string& trackModel) {
-  expectCandidateMatchesSerial(dir, trackModel, kParallel);
-}
-
 TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnRigidTrack) {
   const fs::path dir = freshDir("parallel_rigid");
-  expectParallelMatchesSerial(dir, "rigid");
+  expectCandidateMatchesSerial(dir, "rigid", kParallel);
   fs::remove_all(dir);
 }
 
 TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnSlabTrack) {
   const fs::path dir = freshDir("parallel_slab");
-  expectParallelMatchesSerial(dir, "slab");
+  expectCandidateMatchesSerial(dir, "slab", kParallel);
   fs::remove_all(dir);
 }
 
