@@ -48,6 +48,15 @@ if(RAILCOSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # Every ctest run keeps the contact-table start-up cache (RAILCOSIM_CACHE_DIR, docs/contact.md
+  # §3) in the build tree, never in the user's home: ctest includes this file before it starts
+  # a test, and the tests inherit its environment. Tests pass with the folder empty or full
+  # (a read table is bit-identical); delete it to test a cold start.
+  set(RAILCOSIM_TEST_CACHE_DIR ${CMAKE_BINARY_DIR}/test-cache)
+  file(WRITE ${CMAKE_BINARY_DIR}/RailcosimTestEnvironment.cmake
+       "set(ENV{RAILCOSIM_CACHE_DIR} \"${RAILCOSIM_TEST_CACHE_DIR}\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${CMAKE_BINARY_DIR}/RailcosimTestEnvironment.cmake)
 endif()
 if(RAILCOSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -9,6 +9,8 @@
 // Memory (issue 12 item 7): railcosim_dynamics_bench --memory [CASE.yaml] runs the case's 3-car
 // train for 2x and then on to 10x the case's steps (t_end_s / dt_s), the calls of a coupled run,
 // and prints the resident set size at 2x, 4x, ... 10x; target: 10x and 2x differ by < 1 MB.
+// The contact table comes from the start-up cache as in the node (docs/contact.md §3): run with
+// RAILCOSIM_CACHE_DIR= (empty) to time its build.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -147,9 +149,9 @@ int main(int argc, char** argv) {
     const auto dc = railcosim::dynamics::config::readDynamicsCase(
         railcosim::config::CaseDocument::fromFile(path));
     const auto t0 = Clock::now();
-    auto wr =
-        std::make_shared<const railcosim::dynamics::vehicle::WheelRailSetup>(dc.train.wheelRail);
-    std::printf("contact table: %.2f s\n", seconds(t0, Clock::now()));
+    // The node's way: from the start-up cache (RAILCOSIM_CACHE_DIR; empty: always built).
+    auto wr = railcosim::dynamics::app::makeWheelRail(dc.train.wheelRail);
+    std::printf("contact table: %.3f s\n", seconds(t0, Clock::now()));
     std::printf(
         " cars  substeps  states  build [s]  wall/sim [-]  cpu/sim [-]  ms/step  rhs/step  "
         "newton/step  LUs  fails\n");

@@ -2,10 +2,13 @@
 
 #include <iostream>
 
+#include <spdlog/spdlog.h>
+
 #include "dynamics_node/config/DynamicsCaseReader.hpp"
 #include "dynamics_node/core/track/ChinaBallastlessSpectrum.hpp"
 #include "dynamics_node/core/track/GermanSpectrum.hpp"
 #include "dynamics_node/core/track/IrregularityGenerator.hpp"
+#include "dynamics_node/io/ContactTableCache.hpp"
 #include "dynamics_node/io/IrregularityCsv.hpp"
 
 namespace railcosim::dynamics::app {
@@ -38,8 +41,21 @@ std::shared_ptr<const track::TrackIrregularity> makeIrregularity(
   return std::make_shared<const track::TrackIrregularity>(std::move(sample));
 }
 
+std::shared_ptr<const vehicle::WheelRailSetup> makeWheelRail(const vehicle::WheelRailSpec& spec) {
+  const io::ContactTableCache cache(
+      io::ContactTableCache::folderFromEnvironment(),
+      [](io::ContactTableCache::Level level, const std::string& text) {
+        if (level == io::ContactTableCache::Level::Warning) {
+          spdlog::warn("{}", text);
+        } else {
+          spdlog::info("{}", text);
+        }
+      });
+  return std::make_shared<const vehicle::WheelRailSetup>(spec, &cache);
+}
+
 std::unique_ptr<vehicle::TrainDynamicsModel> makeTrainModel(const config::DynamicsCase& dc) {
-  auto wheelRail = std::make_shared<const vehicle::WheelRailSetup>(dc.train.wheelRail);
+  auto wheelRail = makeWheelRail(dc.train.wheelRail);
   return std::make_unique<vehicle::TrainDynamicsModel>(
       dc.train, wheelRail, makeIrregularity(dc.irregularity), dc.settings);
 }

@@ -15,6 +15,11 @@ namespace railcosim::dynamics::app {
 std::shared_ptr<const track::TrackIrregularity> makeIrregularity(
     const config::IrregularitySpec& spec);
 
+/// The wheel–rail contact objects of a case, the contact table read from the start-up cache
+/// (io::ContactTableCache in the folder of RAILCOSIM_CACHE_DIR, docs/contact.md §3) or built and
+/// stored there; what happened goes to the log.
+std::shared_ptr<const vehicle::WheelRailSetup> makeWheelRail(const vehicle::WheelRailSpec& spec);
+
 /// Builds the vehicle–track model of an already read case (standalone, modal, tests).
 std::unique_ptr<vehicle::TrainDynamicsModel> makeTrainModel(const config::DynamicsCase& dc);
 

@@ -19,10 +19,35 @@ add_library(railcosim_contact STATIC
   contact/Fastsim.cpp
   contact/Creepage.cpp
   contact/ContactTable.cpp
+  contact/ContactTableKey.cpp
   contact/WheelRailContact.cpp)
 target_include_directories(railcosim_contact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_contact PUBLIC railcosim_profiles Eigen3::Eigen PRIVATE Threads::Threads)
 railcosim_warnings(railcosim_contact)
+
+# The contact table's cache key hashes the sources its numbers come from (ContactTableKey,
+# docs/contact.md §3): every source and header of the profiles and of the table's geometry,
+# Hertz and Kalker code. A build step regenerates the digest header when one of them changes.
+set(_table_sources
+  profiles/Profile.hpp profiles/S1002Wheel.hpp profiles/S1002Wheel.cpp profiles/Rail60E1.hpp
+  profiles/Rail60E1.cpp profiles/PointProfile.hpp profiles/PointProfile.cpp
+  contact/WheelsetTrackParams.hpp contact/SideContact.hpp contact/RootFinding.hpp
+  contact/WheelRailSide.hpp contact/WheelRailSide.cpp contact/ContactGeometry.hpp
+  contact/ContactGeometry.cpp contact/HertzContact.hpp contact/HertzContact.cpp
+  contact/KalkerCoefficients.hpp contact/KalkerCoefficients.cpp contact/ContactTable.hpp
+  contact/ContactTable.cpp)
+list(TRANSFORM _table_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(_digest_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(_digest ${_digest_dir}/railcosim_contact_sources_digest.hpp)
+add_custom_command(
+  OUTPUT ${_digest}
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${_digest}" "-DSOURCES=${_table_sources}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/contact/SourcesDigest.cmake
+  DEPENDS ${_table_sources} ${CMAKE_CURRENT_SOURCE_DIR}/contact/SourcesDigest.cmake
+  COMMENT "Digest of the contact table's sources (its cache key)"
+  VERBATIM)
+target_sources(railcosim_contact PRIVATE ${_digest})
+target_include_directories(railcosim_contact PRIVATE ${_digest_dir})
 
 # FFTW has no CMake config on Debian 12: pkg-config.
 find_package(PkgConfig REQUIRED)

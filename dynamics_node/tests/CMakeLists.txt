@@ -73,6 +73,7 @@ if(RAILCOSIM_BUILD_TESTS AND TARGET railcosim_dynamics_app)
     SlabTrackModelTest.cpp
     CriticalSpeedRunnerTest.cpp
     DynamicsCaseReaderTest.cpp
+    ContactTableCacheTest.cpp
     MultibodySystemTest.cpp
     ArkodeIntegratorTest.cpp)
   target_link_libraries(railcosim_dynamics_tests PRIVATE railcosim_dynamics_app GTest::gtest_main)
@@ -92,6 +93,12 @@ if(RAILCOSIM_BUILD_TESTS AND TARGET railcosim_dynamics_app)
              COMMAND sh -c "out=$(\"$1\" --modal \"$2\" --out \"$3\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 0 && echo \"$out\" | grep -q 'body bounce' && grep -q 'body pitch' \"$3/modes.csv\""
                      sh $<TARGET_FILE:dynamics_node> ${PROJECT_SOURCE_DIR}/cases/paper/dynamics_standalone.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/modal_out)
+    # The contact-table start-up cache (docs/contact.md §3): a cold start builds and stores the
+    # table, a warm one reads it, and both write the same modes (bit-identical table).
+    add_test(NAME dynamics.node_contact_table_cache
+             COMMAND sh -c "rm -rf \"$3\"; a=$(RAILCOSIM_CACHE_DIR=\"$3/cache\" \"$1\" --modal \"$2\" --out \"$3/cold\" 2>&1) && b=$(RAILCOSIM_CACHE_DIR=\"$3/cache\" \"$1\" --modal \"$2\" --out \"$3/warm\" 2>&1) || exit 1; echo \"$a\" | grep 'contact table'; echo \"$b\" | grep 'contact table'; echo \"$a\" | grep -q 'contact table built in .*stored in the cache' && echo \"$b\" | grep -q 'contact table read from the cache' && cmp \"$3/cold/modes.csv\" \"$3/warm/modes.csv\""
+                     sh $<TARGET_FILE:dynamics_node> ${PROJECT_SOURCE_DIR}/cases/paper/dynamics_standalone.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/contact_table_cache)
     # --critical-speed: a short ramp writes its CSV; an inverted ramp is a user error (exit 2).
     add_test(NAME dynamics.node_critical_speed
              COMMAND sh -c "out=$(\"$1\" --critical-speed \"$2\" --start-kmh 300 --end-kmh 290 --deceleration 5 --out \"$3\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 0 && echo \"$out\" | grep -q 'critical speed' && head -1 \"$3/critical_speed.csv\" | grep -q 'time_s,speed_kmh,wheelset_amplitude_mm,body_amplitude_mm'"

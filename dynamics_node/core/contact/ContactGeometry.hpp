@@ -54,6 +54,11 @@ class ContactGeometry {
   const WheelsetTrackParams& params() const { return p_; }
   double leftRailOffset_mm() const { return left_.railOffset_mm(); }
   double rightRailOffset_mm() const { return right_.railOffset_mm(); }
+  /// The profiles it was built from (for the contact table's cache key).
+  const profiles::Profile& leftWheel() const { return left_.wheel(); }
+  const profiles::Profile& leftRail() const { return left_.rail(); }
+  const profiles::Profile& rightWheel() const { return right_.wheel(); }
+  const profiles::Profile& rightRail() const { return right_.rail(); }
 
  private:
   WheelsetTrackParams p_;

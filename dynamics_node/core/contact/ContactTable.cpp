@@ -4,7 +4,9 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <utility>
 
 namespace railcosim::dynamics::contact {
 namespace {
@@ -87,6 +89,54 @@ ContactTable::ContactTable(const ContactGeometry& geometry, const ElasticMateria
   if (leftFailure) std::rethrow_exception(leftFailure);
   if (rightFailure) std::rethrow_exception(rightFailure);
   computeSlopes();
+}
+
+ContactTable::ContactTable(ContactTableData data) : grid_(data.grid), material_(data.material) {
+  grid_.validate();
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("contact table data: ") + what);
+  };
+  require(data.quantities == kNQ, "another number of quantities per slot");
+  require(data.yNodes >= 2 && data.yNodes <= 100000, "y nodes out of range");
+  require(data.rollNodes == grid_.rollNodes &&
+              data.yNodes == 2 * std::lround(grid_.yMax_mm / grid_.yStep_mm) + 1,
+          "node counts differ from the grid");
+  require(std::isfinite(data.r0_m) && data.r0_m > 0.0, "r0 not positive");
+  require(std::isfinite(data.yMin_m) && std::isfinite(data.yStep_m) && data.yStep_m > 0.0 &&
+              std::isfinite(data.rollMin_rad) && std::isfinite(data.rollStep_rad) &&
+              data.rollStep_rad > 0.0,
+          "grid origin or steps not finite and positive");
+  const std::size_t n = static_cast<std::size_t>(2) * data.rollNodes * data.yNodes * kSlots * kNQ;
+  require(data.value.size() == n && data.slope.size() == n && data.rollSlope.size() == n,
+          "array sizes do not match the grid");
+  r0_m_ = data.r0_m;
+  nY_ = data.yNodes;
+  rollN_ = data.rollNodes;
+  yMin_m_ = data.yMin_m;
+  yStep_m_ = data.yStep_m;
+  rollMin_ = data.rollMin_rad;
+  rollStep_ = data.rollStep_rad;
+  value_ = std::move(data.value);
+  slope_ = std::move(data.slope);
+  rollSlope_ = std::move(data.rollSlope);
+}
+
+ContactTableData ContactTable::data() const {
+  ContactTableData d;
+  d.grid = grid_;
+  d.material = material_;
+  d.r0_m = r0_m_;
+  d.yNodes = nY_;
+  d.rollNodes = rollN_;
+  d.quantities = kNQ;
+  d.yMin_m = yMin_m_;
+  d.yStep_m = yStep_m_;
+  d.rollMin_rad = rollMin_;
+  d.rollStep_rad = rollStep_;
+  d.value = value_;
+  d.slope = slope_;
+  d.rollSlope = rollSlope_;
+  return d;
 }
 
 void ContactTable::fillNode(int side, int roll, int y, const SideContacts& sc) {

@@ -39,6 +39,19 @@ struct SlotState {
   double curvatureSumA_1pm = 0.0, curvatureSumB_1pm = 0.0;
 };
 
+/// A ContactTable's tabulated data as plain values: what ContactTable::data() exports and
+/// ContactTable(ContactTableData) takes back, bit for bit (the start-up cache,
+/// dynamics_node/io/ContactTableCache). The three arrays hold values, y slopes and roll slopes
+/// node by node (side, roll, y, slot, quantity), `quantities` doubles per slot.
+struct ContactTableData {
+  ContactTableGrid grid;
+  ElasticMaterial material;
+  double r0_m = 0.0;
+  int yNodes = 0, rollNodes = 0, quantities = 0;
+  double yMin_m = 0.0, yStep_m = 0.0, rollMin_rad = 0.0, rollStep_rad = 0.0;
+  std::vector<double> value, slope, rollSlope;
+};
+
 /// Precomputed contact geometry + Hertz constants over (y, roll) for both wheels, for fast and
 /// smooth lookup in the time integration (docs/contact.md §3).
 ///
@@ -58,9 +71,20 @@ struct SlotState {
 class ContactTable {
  public:
   static constexpr int kSlots = 2;
+  /// Version of the table's algorithm, part of its cache key (ContactTableKey). Bump it whenever
+  /// a change to this class, ContactGeometry, WheelRailSide, HertzContact, KalkerCoefficients or
+  /// the profiles changes the tabulated numbers. (The key also carries a build-time digest of
+  /// those sources, which catches a forgotten bump; the version states the intent.)
+  static constexpr int kAlgorithmVersion = 1;
 
   ContactTable(const ContactGeometry& geometry, const ElasticMaterial& material,
                const ContactTableGrid& grid = {});
+  /// A table from exported data (ContactTable::data()); lookups are bit-identical to the table
+  /// it came from. Throws std::invalid_argument if the sizes or the grid do not fit together.
+  explicit ContactTable(ContactTableData data);
+
+  /// The tabulated data, exactly (for the start-up cache).
+  ContactTableData data() const;
 
   /// Slot data of one wheel. Slots whose interpolated clearance (plus gapOffset_m) exceeds
   /// skipAbove_m only get clearance and weight filled in. forcesOnly: the profile positions

@@ -30,6 +30,9 @@ class WheelRailSide {
   /// Lateral position of the rail top centre from the track centre line [mm].
   double railOffset_mm() const { return railY_; }
 
+  const profiles::Profile& wheel() const { return wheel_; }
+  const profiles::Profile& rail() const { return rail_; }
+
  private:
   struct GapSample {
     bool valid = false;

@@ -4,7 +4,9 @@
 
 namespace railcosim::dynamics::vehicle {
 
-WheelRailSetup::WheelRailSetup(const WheelRailSpec& spec) : spec_(spec) {
+WheelRailSetup::WheelRailSetup(const WheelRailSpec& spec,
+                               const contact::ContactTableSource* tableSource)
+    : spec_(spec) {
   wheel_ = profiles::ProfileCatalog::wheel(spec.wheelProfile);
   rail_ = profiles::ProfileCatalog::rail(spec.railProfile);
   contact::WheelsetTrackParams p;
@@ -14,8 +16,10 @@ WheelRailSetup::WheelRailSetup(const WheelRailSpec& spec) : spec_(spec) {
   p.inclination_rad = spec.inclination_rad;
   p.validate();
   geometry_ = std::make_unique<contact::ContactGeometry>(*wheel_, *rail_, *wheel_, *rail_, p);
-  table_ = std::make_unique<contact::ContactTable>(*geometry_, contact::ElasticMaterial{},
-                                                   contact::ContactTableGrid{});
+  const contact::ElasticMaterial material;
+  const contact::ContactTableGrid grid;
+  table_ = tableSource ? tableSource->table(*geometry_, material, grid)
+                       : std::make_unique<contact::ContactTable>(*geometry_, material, grid);
   contact::ContactForceParams fp;
   fp.friction = spec.friction;
   fp.model = spec.creepModel;
