@@ -1,6 +1,7 @@
 #include "dynamics_node/io/ContactTableCache.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -297,6 +298,12 @@ bool ContactTableCache::write(const std::string& key, const contact::ContactTabl
                             "); the run goes on, the next start builds the table again");
     return false;
   };
+  // Under a file size limit (ulimit -f) a longer write would kill the process (SIGXFSZ).
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      limit.rlim_cur < image.size()) {
+    return fail("the file size limit (ulimit -f) is below the table's size", EFBIG);
+  }
   std::error_code ec;
   std::filesystem::create_directories(folder_, ec);
   if (ec) return fail("cannot create the folder", ec.value());

@@ -3,6 +3,7 @@
 #include "dynamics_node/io/ContactTableCache.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -331,6 +332,27 @@ TEST(ContactTableCache, UnwritableFolderIsAWarning) {
   EXPECT_NE(m.warning[0].find("cannot store"), std::string::npos) << m.warning[0];
   EXPECT_TRUE(contains(m.info, "contact table built"));
   expectSameLookups(ContactTable(pair.geometry, ElasticMaterial{}, grid), *table);
+}
+
+// Under a file size limit below the table's size (ulimit -f) a write would kill the process
+// with SIGXFSZ: the cache does not try, warns, and the table is still returned.
+TEST(ContactTableCache, FileSizeLimitIsAWarning) {
+  ScratchFolder dir("cache_fsize");
+  PaperPair pair;
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 4096;  // bytes; the coarse table's file is about 170 kB
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  Messages m;
+  std::unique_ptr<ContactTable> table;
+  EXPECT_NO_THROW(table = ContactTableCache(dir.path(), m.log())
+                              .table(pair.geometry, ElasticMaterial{}, coarseGrid()));
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);
+  ASSERT_NE(table, nullptr);
+  ASSERT_EQ(m.warning.size(), 1u);
+  EXPECT_NE(m.warning[0].find("file size limit"), std::string::npos) << m.warning[0];
+  EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
 // An empty folder name is "no cache": built, nothing written, no warning.
