@@ -1,5 +1,6 @@
 #include "dynamics_node/core/contact/ContactTableKey.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -44,7 +45,8 @@ class Inputs {
     for (std::int64_t i = 0; i <= n; ++i) {
       // The last sample is the end of the range itself.
       const double s =
-          i == n ? hi : lo + static_cast<double>(i) * ContactTableKey::kProfileSample_mm;
+          i == n ? hi
+                 : std::min(hi, lo + static_cast<double>(i) * ContactTableKey::kProfileSample_mm);
       const profiles::ProfilePoint q = p.evaluate(s);
       raw(&q.z_mm, sizeof q.z_mm);
       raw(&q.dz, sizeof q.dz);
@@ -79,6 +81,14 @@ std::string buildIdentity() {
 #endif
 #if defined(__AVX512F__)
   id += " avx512f";
+#endif
+  // glibc's libm picks FMA / AVX2 variants of sin, atan2, exp … at run time by the CPU, so a
+  // cache folder shared between machines must not mix their tables.
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  id += " cpu";
+  if (__builtin_cpu_supports("fma")) id += " fma";
+  if (__builtin_cpu_supports("avx2")) id += " avx2";
+  if (__builtin_cpu_supports("avx512f")) id += " avx512f";
 #endif
   return id;
 }

@@ -13,9 +13,10 @@ namespace railcosim::dynamics::contact {
 /// four profiles (name, range and z, dz/ds, d²z/ds² sampled every kProfileSample_mm over it, so
 /// any change of a profile's shape or parameters shows), every WheelsetTrackParams field, the
 /// material, the grid, ContactTable::kAlgorithmVersion, a digest of the contact and profile
-/// sources (generated at build time) and the compiler and C library (their maths decides the
-/// last bits). A missed input would give a stale table silently: the structs are read field by
-/// field through structured bindings, so a new field fails the build until it is hashed here.
+/// sources (generated at build time), the compiler, the C library and the CPU features libm
+/// dispatches on (together they decide the last bits). A missed input would give a stale table
+/// silently: the structs are read field by field through structured bindings, so a new field fails
+/// the build until it is hashed here.
 class ContactTableKey {
  public:
   static constexpr double kProfileSample_mm = 0.01;
