@@ -6,7 +6,10 @@
 namespace railcosim::dynamics::contact {
 
 ContactAxes ContactAxes::make(double gamma, int sideSign) {
-  const double c = std::cos(gamma), s = std::sin(gamma);
+  return make(std::cos(gamma), std::sin(gamma), sideSign);
+}
+
+ContactAxes ContactAxes::make(double c, double s, int sideSign) {
   ContactAxes a;
   a.x = Eigen::Vector3d(1.0, 0.0, 0.0);
   a.n = Eigen::Vector3d(0.0, -sideSign * s, c);

@@ -19,6 +19,8 @@ struct ContactAxes {
   Eigen::Vector3d x, y, n;
   /// sideSign: +1 left wheel, −1 right wheel.
   static ContactAxes make(double gamma_rad, int sideSign);
+  /// The same from cos γ and sin γ (a caller that needs them too computes them once).
+  static ContactAxes make(double cosGamma, double sinGamma, int sideSign);
 };
 
 /// Creepages from the wheelset kinematics (docs/contact.md §5), exact for rigid bodies on a

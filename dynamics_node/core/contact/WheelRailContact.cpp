@@ -31,7 +31,8 @@ WheelForce WheelRailContact::evaluate(Side side, const WheelPose& pose) const {
     f.inContact = true;
     f.gamma_rad = s.gamma_rad;
     f.radius_m = s.radius_m;
-    f.penetration_m = -gap * std::cos(s.gamma_rad);
+    const double cosGamma = std::cos(s.gamma_rad), sinGamma = std::sin(s.gamma_rad);
+    f.penetration_m = -gap * cosGamma;
     // δ^(3/2) as δ·√δ: a tenth of the cost of pow, within 1 ulp of it.
     f.normal_N = s.weight * s.stiffness * f.penetration_m * std::sqrt(f.penetration_m);
     const double n13 = std::cbrt(f.normal_N);
@@ -39,7 +40,7 @@ WheelForce WheelRailContact::evaluate(Side side, const WheelPose& pose) const {
     f.b_m = s.bCoef * n13;
     // Outward (Y, Z) → track frame: the right side mirrors y.
     f.point_m = Eigen::Vector3d(0.0, sign * s.yContact_m, s.zContact_m);
-    const ContactAxes axes = ContactAxes::make(s.gamma_rad, sign);
+    const ContactAxes axes = ContactAxes::make(cosGamma, sinGamma, sign);
     f.creepages = Creepage::compute(pose.velocity_mps, pose.angularVelocity_rps, f.point_m, axes,
                                     pose.speed_mps);
     CreepInput in;

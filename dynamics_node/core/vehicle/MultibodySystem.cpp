@@ -50,6 +50,7 @@ void MultibodySystem::setIrregularity(std::shared_ptr<const track::TrackIrregula
   trackX0_m_ = trackX0_m;
   rampStart_m_ = rampStart_m;
   rampLength_m_ = rampLength_m;
+  for (RailSample& c : railCache_) c = RailSample{};
 }
 
 track::RailIrregularity MultibodySystem::railAt(double xTrack_m) const {
@@ -121,7 +122,7 @@ void MultibodySystem::wheelsetContact(std::size_t w, double t_s, const double* y
   const auto& dof = frames_[static_cast<std::size_t>(ws.frame)].dof;
   const int iy = dof[1], iz = dof[2], ir = dof[3], ip = dof[4], iw = dof[5];
   const double xTrack = trackX(ws, t_s);
-  const track::RailIrregularity rail = railAt(xTrack);
+  const track::RailIrregularity& rail = cachedRail(w, xTrack);
   const double spin = omega + v[ip];
   const Vector3d angular(v[ir] - spin * q[iw], spin, v[iw] + spin * q[ir]);
   for (int side = 0; side < 2; ++side) {

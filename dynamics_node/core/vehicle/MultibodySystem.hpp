@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -66,7 +67,10 @@ class MultibodySystem {
   void addMaxwellDamper(MaxwellDamper e);
   void addBumpStop(const BumpStop& e) { bumpStops_.push_back(e); }
   void addTorsionSpring(const TorsionSpring& e) { torsions_.push_back(e); }
-  void addWheelset(const ContactWheelset& w) { wheelsets_.push_back(w); }
+  void addWheelset(const ContactWheelset& w) {
+    wheelsets_.push_back(w);
+    railCache_.emplace_back();
+  }
   /// Constant generalised force (gravity, dead loads) on a coordinate.
   void addConstantForce(int coordinate, double force) { constant_[coordinate] += force; }
   /// Registers an external load input; returns its index in the loads array of rhs().
@@ -143,6 +147,21 @@ class MultibodySystem {
     Eigen::Vector3d u, th, ud, thd;  // displacement, rotation and their rates
   };
   mutable std::vector<FrameState> frameState_;  // per frame, scratch of rhs()
+  /// railAt() at the last track position of each wheelset: the Newton iterations of a stage
+  /// evaluate the right-hand side at the same time, so most calls repeat the last position.
+  struct RailSample {
+    double xTrack_m = std::numeric_limits<double>::quiet_NaN();  // NaN: empty
+    track::RailIrregularity rail;
+  };
+  mutable std::vector<RailSample> railCache_;
+  const track::RailIrregularity& cachedRail(std::size_t w, double xTrack_m) const {
+    RailSample& c = railCache_[w];
+    if (!(c.xTrack_m == xTrack_m)) {
+      c.rail = railAt(xTrack_m);
+      c.xTrack_m = xTrack_m;
+    }
+    return c.rail;
+  }
   void cacheFrames(const double* y) const;
   void cachedPointMotion(const Marker& m, Eigen::Vector3d& d, Eigen::Vector3d& v) const {
     const FrameState& f = frameState_[static_cast<std::size_t>(m.frame)];
