@@ -16,7 +16,8 @@ CreepForce ShenHedrickElkins::forces(const CreepInput& in, const KalkerCoefficie
   CreepForce f = LinearCreep::forces(in, c);
   const double limit = in.friction * in.normalLoad_N;
   if (!(limit > 0.0)) return {};
-  const double u = std::hypot(f.fx_N, f.fy_N) / limit;
+  // √(Fx² + Fy²) rather than hypot (a tenth of its cost): creep forces are far from overflow.
+  const double u = std::sqrt(f.fx_N * f.fx_N + f.fy_N * f.fy_N) / limit;
   const double eps = reduction(u);
   f.fx_N *= eps;
   f.fy_N *= eps;
