@@ -24,6 +24,13 @@ add_library(railcosim_contact STATIC
 target_include_directories(railcosim_contact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_contact PUBLIC railcosim_profiles Eigen3::Eigen PRIVATE Threads::Threads)
 railcosim_warnings(railcosim_contact)
+# WheelRailContact::evaluate zero-initialises its 2-slot result (360 bytes) 48 times per
+# right-hand side; GCC's generic x86-64 tuning clears it with `rep stos`, whose start-up cost was a
+# third of the function (docs/performance.md §6). Plain stores instead; same bits.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(contact/WheelRailContact.cpp PROPERTIES
+    COMPILE_OPTIONS "-mstringop-strategy=unrolled_loop")
+endif()
 
 # The contact table's cache key hashes the sources its numbers come from (ContactTableKey,
 # docs/contact.md §3): every source and header of the profiles and of the table's geometry,
