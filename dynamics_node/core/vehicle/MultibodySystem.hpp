@@ -163,10 +163,17 @@ class MultibodySystem {
     return c.rail;
   }
   void cacheFrames(const double* y) const;
+  /// d = u + θ × r, v = u̇ + θ̇ × r. Written out per component: Eigen's cross() returns a
+  /// temporary that the packed sum reloads from the stack (a store-forwarding stall); same bits.
   void cachedPointMotion(const Marker& m, Eigen::Vector3d& d, Eigen::Vector3d& v) const {
     const FrameState& f = frameState_[static_cast<std::size_t>(m.frame)];
-    d = f.u + f.th.cross(m.offset_m);
-    v = f.ud + f.thd.cross(m.offset_m);
+    const Eigen::Vector3d& r = m.offset_m;
+    d = Eigen::Vector3d(f.u.x() + (f.th.y() * r.z() - f.th.z() * r.y()),
+                        f.u.y() + (f.th.z() * r.x() - f.th.x() * r.z()),
+                        f.u.z() + (f.th.x() * r.y() - f.th.y() * r.x()));
+    v = Eigen::Vector3d(f.ud.x() + (f.thd.y() * r.z() - f.thd.z() * r.y()),
+                        f.ud.y() + (f.thd.z() * r.x() - f.thd.x() * r.z()),
+                        f.ud.z() + (f.thd.x() * r.y() - f.thd.y() * r.x()));
   }
   void applyCachedForce(const Marker& m, const Eigen::Vector3d& force, double* Q) const;
 };
