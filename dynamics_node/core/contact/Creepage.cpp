@@ -19,7 +19,11 @@ ContactAxes ContactAxes::make(double c, double s, int sideSign) {
 
 Creepages Creepage::compute(const Eigen::Vector3d& v, const Eigen::Vector3d& w,
                             const Eigen::Vector3d& r, const ContactAxes& axes, double V) {
-  const Eigen::Vector3d vp = v + w.cross(r);
+  // v + ω × r per component: Eigen's cross() temporary would be reloaded packed from the stack
+  // (a store-forwarding stall; docs/performance.md §6); same bits.
+  const Eigen::Vector3d vp(v.x() + (w.y() * r.z() - w.z() * r.y()),
+                           v.y() + (w.z() * r.x() - w.x() * r.z()),
+                           v.z() + (w.x() * r.y() - w.y() * r.x()));
   return {vp.dot(axes.x) / V, vp.dot(axes.y) / V, w.dot(axes.n) / V};
 }
 
