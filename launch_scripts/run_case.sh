@@ -185,17 +185,21 @@ tee_opts=()
   > >(tee "${tee_opts[@]}" "$output/logs/coupler.log" >&2) 2>&1 &
 coupler_pid=$!
 
-deadline=$(( $(date +%s) + timeout_s ))
+# Waits below poll with a sleep that forks nothing (a read with a timeout on a pipe no one
+# writes to), so that the end of a run is seen within 50 ms at no cost.
+exec {nap_fd}<> <(:)
+nap() { read -r -t "$1" -u "$nap_fd" _ 2>/dev/null || :; }
+deadline=$(( SECONDS + timeout_s ))
 coupler_status=""
 coupler_raw=0
-node_died_at=0
+node_died_at=-1
 while :; do
   if ! kill -0 "$coupler_pid" 2>/dev/null; then
     wait "$coupler_pid"; coupler_status=$?
     coupler_raw=$coupler_status
     break
   fi
-  if [ "$(date +%s)" -ge "$deadline" ]; then
+  if [ "$SECONDS" -ge "$deadline" ]; then
     echo "run_case.sh: --timeout $timeout_s s reached; stopping the run" >&2
     kill -TERM "$coupler_pid" 2>/dev/null
     sleep 2
@@ -206,31 +210,34 @@ while :; do
     break
   fi
   # A node that died: the coupler notices within its peer timeout; give it 15 s, then stop it.
-  if [ $node_died_at -eq 0 ]; then
+  if [ $node_died_at -lt 0 ]; then
     for i in "${!pids[@]}"; do
       if ! kill -0 "${pids[$i]}" 2>/dev/null; then
-        node_died_at=$(date +%s)
+        node_died_at=$SECONDS
         [ $quiet -eq 1 ] || echo "run_case.sh: node '${names[$i]}' exited; waiting for the coupler" >&2
       fi
     done
-  elif [ $(( $(date +%s) - node_died_at )) -gt 15 ]; then
+  elif [ $(( SECONDS - node_died_at )) -gt 15 ]; then
     echo "run_case.sh: the coupler did not end 15 s after a node died; stopping it" >&2
     kill -TERM "$coupler_pid" 2>/dev/null
   fi
-  sleep 0.2
+  nap 0.05
 done
 [ "$coupler_raw" -gt 128 ] && record_killed "$coupler_raw"
 
 # The nodes end on FINISH/ABORT; stop any that do not within 10 s.
-for _ in $(seq 1 50); do
+alive=0
+for (( i = 0; i < 500; ++i )); do
   alive=0
   for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
   [ $alive -eq 0 ] && break
-  sleep 0.2
+  nap 0.02
 done
-stop_all TERM
-sleep 0.2
-stop_all KILL
+if [ $alive -eq 1 ]; then
+  stop_all TERM
+  nap 0.2
+  stop_all KILL
+fi
 for i in "${!pids[@]}"; do
   wait "${pids[$i]}" 2>/dev/null
   st=$?

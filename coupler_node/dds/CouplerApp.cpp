@@ -1,5 +1,6 @@
 #include "coupler_node/dds/CouplerApp.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <fstream>
 
@@ -219,17 +220,54 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
   dds_->status.set(msg::STATE_RUNNING, "running");
   const unsigned steps = settings_.steps();
   ProgressLine progress(settings_, options_.progressBar, firstStep, steps);
-  for (unsigned n = firstStep; n < steps; ++n) {
-    if (stop.load()) throw core::CouplingError("interrupted by the user (SIGINT/SIGTERM)");
-    core::StepReport r = scheme.advance(n);
-    dds_->status.progress(n, r.iterations - 1, r.time_s);
-    const auto ch = channels_->collect(n, 0);
-    results_->writeState(n, r.time_s, r.iterations, r.converged, r.kinematics, r.loads, ch);
-    results_->writeIterations(r);
-    stats_.add(r);
-    publishReport(n, r);
-    if (checkpoints_->due(n, steps)) takeCheckpoint(n, r, scheme);
-    progress.report(n, r);
+  // The results row of accepted step n is written once step n + 1 has been advanced: the
+  // nodes' channel samples of step n (sent on ACCEPT_STEP n) then have arrived, and the
+  // coupler did not wait for them between the steps (docs/performance.md §3). A checkpoint
+  // step and the last step are written at once; a failure writes the pending row first.
+  std::optional<PendingStep> pending;
+  acceptSent_ = stats_.accepted;
+  try {
+    for (unsigned n = firstStep; n < steps; ++n) {
+      if (stop.load()) throw core::CouplingError("interrupted by the user (SIGINT/SIGTERM)");
+      core::StepReport r = scheme.advance(n);
+      acceptSent_ = n + 1;  // ACCEPT_STEP n is on the wire
+      dds_->status.progress(n, r.iterations - 1, r.time_s);
+      publishReport(n, r);
+      progress.report(n, r);
+      writePendingStep(pending);
+      const bool checkpoint = checkpoints_->due(n, steps);
+      pending.emplace(PendingStep{n, std::move(r)});
+      if (checkpoint) {
+        const PendingStep step = *pending;
+        writePendingStep(pending);
+        takeCheckpoint(step.n, step.report, scheme);
+      }
+    }
+    writePendingStep(pending);
+  } catch (...) {
+    writePendingAfterFailure(pending);
+    throw;
+  }
+}
+
+void CouplerApp::writePendingStep(std::optional<PendingStep>& pending) {
+  if (!pending) return;
+  const PendingStep step = std::move(*pending);
+  pending.reset();  // a failed write is not tried again
+  const core::StepReport& r = step.report;
+  const auto ch = channels_->collect(step.n, 0);
+  results_->writeState(step.n, r.time_s, r.iterations, r.converged, r.kinematics, r.loads, ch);
+  results_->writeIterations(r);
+  stats_.add(r);
+}
+
+void CouplerApp::writePendingAfterFailure(std::optional<PendingStep>& pending) noexcept {
+  if (!pending) return;
+  const unsigned n = pending->n;
+  try {
+    writePendingStep(pending);
+  } catch (const std::exception& e) {
+    spdlog::error("the results of accepted step {} are not written: {}", n, e.what());
   }
 }
 
@@ -311,7 +349,10 @@ int CouplerApp::abort(const std::exception& e, const std::atomic<bool>& stop) {
   }
   spdlog::error("ABORT: {}", abortReason_);
   try {
-    dds_->transport.sendControl(msg::ABORT, stats_.accepted, stats_.lastTime_s, abortReason_);
+    // The steps the nodes were told to accept (their count, docs/protocol.md §4); the
+    // results may hold one or two fewer.
+    dds_->transport.sendControl(msg::ABORT, std::max(stats_.accepted, acceptSent_),
+                                stats_.lastTime_s, abortReason_);
     dds_->status.set(msg::STATE_ABORTED, abortReason_);
   } catch (const std::exception& e2) {
     spdlog::warn("could not publish ABORT: {}", e2.what());

@@ -69,6 +69,15 @@ class CouplerApp {
   void writeInitialState(const InitialState& initial);
   /// The accepted steps up to run.t_end_s.
   void runTimeLoop(const std::atomic<bool>& stop, const InitialState& initial);
+  /// An accepted step whose results row is not yet written (its channels are on the way).
+  struct PendingStep {
+    unsigned n = 0;
+    core::StepReport report;
+  };
+  /// Collects the pending step's channels and writes its results row; clears `pending`.
+  void writePendingStep(std::optional<PendingStep>& pending);
+  /// The same on the failure path: a second failure is logged, not thrown.
+  void writePendingAfterFailure(std::optional<PendingStep>& pending) noexcept;
   /// The step's CouplingReport on railcosim/coupling.
   void publishReport(unsigned n, const core::StepReport& r);
   /// The checkpoint of accepted step n (results synced first).
@@ -91,7 +100,8 @@ class CouplerApp {
   std::unique_ptr<CouplerEndpoints> dds_;
   RunStats stats_;
   std::string abortReason_;
-  std::unique_ptr<RunNodes> nodes_;               ///< once bound
+  unsigned acceptSent_ = 0;          ///< steps whose ACCEPT_STEP was sent (ABORT carries it)
+  std::unique_ptr<RunNodes> nodes_;  ///< once bound
   std::optional<output::ResultsWriter> results_;  ///< its failures end the run
   /// A restart: the checkpoint restored. Until the nodes restored (restartPending_), an
   /// ending run has changed no results: its run.json stays, with the attempt added to it.

@@ -144,6 +144,14 @@ TEST_F(VerificationRun, StrongAddedMassConstantDivergesAitkenAndIqnConverge) {
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.output.find("diverged"), std::string::npos) << bad.output;
   EXPECT_EQ(runJson("constant")["status"], "aborted");
+  // Every step accepted before the abort has its row (the coupler writes a step's row once the
+  // next step has been advanced, and on the way out of a failed step): the initial row + one per
+  // accepted step, and the iterations rows alike.
+  const std::size_t accepted = runJson("constant")["steps_accepted"].get<std::size_t>();
+  EXPECT_GT(accepted, 0u);
+  EXPECT_EQ(CsvTable::read((dir_ / "constant").string() + "/timeseries.csv").rows.size(),
+            accepted + 1);
+  EXPECT_EQ(CsvTable::read((dir_ / "constant").string() + "/iterations.csv").rows.size(), accepted);
 
   const auto aitken = run(caseFile("added_mass_strong.yaml"), "aitken",
                           "--set coupling.acceleration=aitken --set coupling.relaxation=0.3");
