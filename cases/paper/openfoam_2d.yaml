@@ -14,6 +14,10 @@ coupling:
   # QR2 filter 1e-3 instead of the tunnel1d cases' 1e-10: with noisy loads near-dependent
   # IQN-ILS columns otherwise pass the filter and blow up an update (docs/openfoam.md, "Coupling").
   iqn_ils: {max_columns: 30, reuse_steps: 4, filter_epsilon: 1.0e-3}
+  # Not the tunnel1d cases' fast path: the overset loads depend on the motion, and this case's
+  # figures (docs/openfoam.md) were measured with every step re-advanced and the linear predictor.
+  accept_on_loads: false
+  predictor: linear
 launch:
   fluid: openfoam_fluid_node
 fluid:

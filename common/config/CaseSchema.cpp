@@ -213,9 +213,11 @@ std::vector<CaseKey> couplingKeys() {
              "RMS of the unscaled residual in SI units (0 = unused)"),
       integer("coupling.min_iterations", 1, 1000, 1, "at most max_iterations"),
       integer("coupling.max_iterations", 1, 1000, 50, "a step is accepted unconverged at this cap"),
-      boolean("coupling.accept_on_loads", false,
-              "serial implicit: accept once the fluid's answer to the dynamics' last motion moves "
-              "the loads by less than the loads tolerance (one dynamics advance fewer per step)"),
+      boolean(
+          "coupling.accept_on_loads", false,
+          "implicit serial coupling (not used otherwise): accept once the fluid's answer to the "
+          "dynamics' last motion moves the loads by less than the loads tolerance (one "
+          "dynamics advance fewer per step)"),
       choice("coupling.predictor", {"constant", "linear", "quadratic"}, "linear",
              "extrapolation for sub-iteration 0 (and the explicit exchange)"),
       section("coupling.divergence", "when a step counts as diverged"),

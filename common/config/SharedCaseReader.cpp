@@ -144,11 +144,9 @@ CouplingSection readCoupling(const ConfigNode& c, const RunSection& run) {
     c.fail("min_iterations",
            "must not exceed coupling.max_iterations (" + std::to_string(s.maxIterations) + ")");
   }
+  // Used by implicit serial coupling only; with another mode or scheme the coupler logs that it
+  // is not used (a case that sets it stays valid when a run switches the mode with --set).
   s.acceptOnLoads = c.boolean("accept_on_loads");
-  if (s.acceptOnLoads && (s.mode != "implicit" || s.scheme != "serial")) {
-    c.fail("accept_on_loads", "needs coupling.mode implicit and coupling.scheme serial (got " +
-                                  s.mode + ", " + s.scheme + ")");
-  }
   s.kinematics = readTolerance(c, "kinematics_tolerance", tolerance);
   s.loads = readTolerance(c, "loads_tolerance", tolerance);
   s.predictor = c.choice("predictor");

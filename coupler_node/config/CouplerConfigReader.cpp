@@ -35,7 +35,15 @@ core::CouplerSettings readCouplerSettings(const railcosim::config::CaseDocument&
   s.acceleration.filterEpsilon = c.iqnFilterEpsilon;
   s.convergence.maxIterations = c.maxIterations;
   s.convergence.minIterations = c.minIterations;
-  s.convergence.acceptOnLoads = c.acceptOnLoads;
+  const bool serialImplicit =
+      s.mode == core::CouplingMode::Implicit && s.scheme == core::SchemeKind::Serial;
+  s.convergence.acceptOnLoads = c.acceptOnLoads && serialImplicit;
+  if (c.acceptOnLoads && !serialImplicit) {
+    s.notes.push_back(
+        "coupling.accept_on_loads: applies to implicit serial coupling only; not "
+        "used with mode " +
+        c.mode + ", scheme " + c.scheme);
+  }
   s.convergence.kinematics.relative = c.kinematics.relative;
   s.convergence.kinematics.absolute = c.kinematics.absolute;
   s.convergence.loads.relative = c.loads.relative;

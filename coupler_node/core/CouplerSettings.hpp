@@ -84,6 +84,7 @@ struct CouplerSettings {
   std::vector<std::string> bodies;  ///< train.cars names, 0 = head
   std::string fluidCommand;         ///< launch.fluid (run_case.sh default), may be empty
   std::string dynamicsCommand;      ///< launch.dynamics
+  std::vector<std::string> notes;   ///< keys read but not used with these settings (logged)
   bool needsFluid() const { return mode != CouplingMode::None; }
   /// Number of physical steps: t_end_s / dt_s rounded to the nearest integer.
   unsigned steps() const;

@@ -136,6 +136,7 @@ void CouplerApp::publishCase() {
     }
     c.header().time_s(restored_.time_s);
   }
+  for (const auto& note : settings_.notes) spdlog::info("{}", note);
   dds_->caseWriter.write(c);
   dds_->status.set(msg::STATE_WAITING, "waiting for the solver nodes");
   spdlog::info("run '{}': case {} published, waiting for {} (timeout {} s)", options_.dds.runId,
@@ -231,6 +232,9 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
       if (stop.load()) throw core::CouplingError("interrupted by the user (SIGINT/SIGTERM)");
       core::StepReport r = scheme.advance(n);
       acceptSent_ = n + 1;  // ACCEPT_STEP n is on the wire
+      // Statuses, intruders, lost nodes: once per step (the waits for answers look only when
+      // one lasts 100 ms, and the channels no longer make the coupler wait between steps).
+      dds_->transport.checkNodes();
       dds_->status.progress(n, r.iterations - 1, r.time_s);
       publishReport(n, r);
       progress.report(n, r);

@@ -66,6 +66,28 @@ TEST(CouplerConfigReader, AMinimalCaseGivesTheDocumentedDefaults) {
   EXPECT_TRUE(s.needsFluid());
 }
 
+// accept_on_loads is a setting of implicit serial coupling: where it does not apply it is not
+// used, and the coupler is given a note to log (so that --set coupling.mode=explicit on a case
+// that sets it still runs).
+TEST(CouplerConfigReader, AcceptOnLoadsIsUsedByImplicitSerialCouplingOnly) {
+  const std::string c = "coupling: {accept_on_loads: true, ";
+  const auto serial = read(kRun + c + "mode: implicit, scheme: serial}\n" + kTrain);
+  EXPECT_TRUE(serial.convergence.acceptOnLoads);
+  EXPECT_TRUE(serial.notes.empty());
+  for (const std::string& other :
+       {std::string("mode: implicit, scheme: parallel"), std::string("mode: explicit"),
+        std::string("mode: one_way"), std::string("mode: none")}) {
+    const auto s = read(kRun + c + other + "}\n" + kTrain);
+    EXPECT_FALSE(s.convergence.acceptOnLoads) << other;
+    ASSERT_EQ(s.notes.size(), 1u) << other;
+    EXPECT_NE(s.notes[0].find("coupling.accept_on_loads: applies to implicit serial coupling "
+                              "only; not used with mode "),
+              std::string::npos)
+        << s.notes[0];
+  }
+  EXPECT_TRUE(read(kRun + "coupling: {mode: explicit}\n" + kTrain).notes.empty());
+}
+
 TEST(CouplerConfigReader, EveryCouplingKeyReachesItsSetting) {
   const core::CouplerSettings s = read(
       "run: {t_end_s: 2.0, dt_s: 0.001, progress_interval_s: 5,\n"
@@ -152,12 +174,6 @@ TEST(CouplerConfigReader, EachBadKeyGivesAnErrorNamingTheKey) {
       {kRun + c + "max_iterations: 0}\n" + kTrain, "coupling.max_iterations: value '0' is out"},
       {kRun + c + "min_iterations: 4, max_iterations: 3}\n" + kTrain,
        "coupling.min_iterations: must not exceed coupling.max_iterations (3)"},
-      {kRun + c + "scheme: parallel, accept_on_loads: true}\n" + kTrain,
-       "coupling.accept_on_loads: needs coupling.mode implicit and coupling.scheme serial (got "
-       "implicit, parallel)"},
-      {kRun + "coupling: {mode: explicit, accept_on_loads: true}\n" + kTrain,
-       "coupling.accept_on_loads: needs coupling.mode implicit and coupling.scheme serial (got "
-       "explicit, serial)"},
       {kRun + c + "accept_on_loads: maybe}\n" + kTrain, "coupling.accept_on_loads"},
       {kRun + c + "tolerance: -1}\n" + kTrain, "coupling.tolerance: value '-1' is out of range"},
       {kRun + c + "iqn_ils: {max_colums: 3}}\n" + kTrain,

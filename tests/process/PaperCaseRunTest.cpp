@@ -117,49 +117,69 @@ TEST(PaperCaseOpenAir, OneWayRunOnIdealTrackStartsAndStaysAtRest) {
   fs::remove_all(dir);
 }
 
-// Issue 16: the parallel scheme (fluid and dynamics in the same sub-iteration, the fast path of
-// bench/paper/paper_case_bench.sh) against the serial reference of the paper's two-way coupled
-// case over the shortened window, on both track models: every column of the timeseries within
-// the coupling tolerance (coupling.tolerance 1e-6) of the column's largest magnitude, every step
-// converged in both runs. Measured: 3e-7 at most (the head car's floor lateral accelerations).
-// A candidate path against the serial reference on the shortened paper case (0.3 s), column
-// by column: every motion column within motionTolerance and every load column (forces and
-// moments, the coupler's and the fluid's channels) within loadsTolerance of its largest value.
+// Issue 16: a candidate path against the reference path of the paper's two-way coupled case
+// (serial, every step re-advanced after the fluid's second answer, linear predictor: the case's
+// setting before the fast path) over the shortened window (0.3 s), column by column, every step
+// converged in both runs. Motion columns: within motionTolerance of the column's largest value.
+// Load columns (forces and moments, the coupler's and the fluid's channels): within
+// loadsTolerance of the largest value of the column, or with loadsBlockScaled of the largest
+// value of its block (all forces, or all moments) — the scaling the coupling tolerance itself
+// uses (docs/protocol.md §4: W scales every block by its size), in which a side force of a few
+// newtons beside lifts of 10 kN is not judged against its own few newtons.
 struct Candidate {
   std::string name;
-  std::string set;  ///< the --set that selects it
+  std::string sets;  ///< the --set options that select it
   double motionTolerance;
   double loadsTolerance;
+  bool loadsBlockScaled = false;
 };
 
-bool isLoadColumn(const std::string& name) {
-  for (const char* end : {"_fx_n", "_fy_n", "_fz_n", "_mx_nm", "_my_nm", "_mz_nm"}) {
-    const std::string e(end);
-    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
-      return true;
+const std::string kReferenceSets =
+    "--set coupling.accept_on_loads=false --set coupling.predictor=linear";
+
+bool endsWith(const std::string& name, const char* end) {
+  const std::string e(end);
+  return name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
+}
+bool isForceColumn(const std::string& name) {
+  return endsWith(name, "_fx_n") || endsWith(name, "_fy_n") || endsWith(name, "_fz_n");
+}
+bool isMomentColumn(const std::string& name) {
+  return endsWith(name, "_mx_nm") || endsWith(name, "_my_nm") || endsWith(name, "_mz_nm");
+}
+
+/// The largest magnitude of column c, or with blockScaled of every column of c's load block.
+double columnScale(const CsvTable& t, std::size_t c, bool blockScaled) {
+  const std::string& name = t.header[c];
+  double scale = 0.0;
+  for (std::size_t k = 0; k < t.header.size(); ++k) {
+    const bool same = blockScaled ? (isForceColumn(name) && isForceColumn(t.header[k])) ||
+                                        (isMomentColumn(name) && isMomentColumn(t.header[k]))
+                                  : k == c;
+    if (!same) continue;
+    for (const auto& row : t.rows) scale = std::max(scale, std::abs(row[k]));
   }
-  return false;
+  return scale;
 }
 
 void expectCandidateMatchesSerial(const fs::path& dir, const std::string& trackModel,
                                   const Candidate& candidate) {
-  auto run = [&](const std::string& name, const std::string& set) {
+  auto run = [&](const std::string& name, const std::string& sets) {
     const std::string out = (dir / (trackModel + "_" + name)).string();
-    const auto r =
-        runCommand("RAILCOSIM_BIN=" + std::string(RAILCOSIM_BIN_DIR) + " " + runCase() + " " +
-                       sourceDir() + "/cases/paper/coupled_implicit.yaml --quiet --domain " +
-                       std::to_string(randomDomain()) + " --output " + out +
-                       " --set run.t_end_s=0.3 --set dynamics.track.model=" + trackModel +
-                       (set.empty() ? "" : " --set " + set),
-                   240);
+    const auto r = runCommand(
+        "RAILCOSIM_BIN=" + std::string(RAILCOSIM_BIN_DIR) + " " + runCase() + " " + sourceDir() +
+            "/cases/paper/coupled_implicit.yaml --quiet --domain " +
+            std::to_string(randomDomain()) + " --output " + out +
+            " --set run.t_end_s=0.3 --set dynamics.track.model=" + trackModel + " " + sets,
+        240);
     EXPECT_EQ(r.exitCode, 0) << r.output;
     for (double c : CsvTable::read(out + "/iterations.csv").values("converged")) {
       EXPECT_EQ(c, 1.0) << name;
     }
     return CsvTable::read(out + "/timeseries.csv");
   };
-  const auto serial = run("serial", "");
-  const auto other = run(candidate.name, candidate.set);
+  const auto serial = run("reference", kReferenceSets);
+  const auto other = run(candidate.name, candidate.sets);
   ASSERT_EQ(serial.header, other.header);
   ASSERT_EQ(serial.rows.size(), 301u);
   ASSERT_EQ(other.rows.size(), serial.rows.size());
@@ -167,14 +187,13 @@ void expectCandidateMatchesSerial(const fs::path& dir, const std::string& trackM
   for (std::size_t c = 0; c < serial.header.size(); ++c) {
     const std::string& name = serial.header[c];
     if (name == "step" || name == "time_s" || name == "iterations" || name == "converged") continue;
-    double scale = 0.0;
-    for (const auto& row : serial.rows) scale = std::max(scale, std::abs(row[c]));
+    const bool load = isForceColumn(name) || isMomentColumn(name);
+    const double scale = columnScale(serial, c, load && candidate.loadsBlockScaled);
     double worst = 0.0;
     for (std::size_t i = 0; i < serial.rows.size(); ++i) {
       worst = std::max(worst, std::abs(other.rows[i][c] - serial.rows[i][c]));
     }
-    const double tolerance =
-        isLoadColumn(name) ? candidate.loadsTolerance : candidate.motionTolerance;
+    const double tolerance = load ? candidate.loadsTolerance : candidate.motionTolerance;
     EXPECT_LE(worst, tolerance * std::max(scale, 1e-12))
         << candidate.name << ": " << name << " (scale " << scale << ")";
     ++compared;
@@ -183,8 +202,10 @@ void expectCandidateMatchesSerial(const fs::path& dir, const std::string& trackM
 }
 
 // The parallel scheme converges to the same fixed point: every column within the case's
-// coupling.tolerance (1e-6) of its largest value.
-const Candidate kParallel{"parallel", "coupling.scheme=parallel", 1.0e-6, 1.0e-6};
+// coupling.tolerance (1e-6) of its largest value. Measured: 3e-7 at most (the head car's floor
+// lateral accelerations).
+const Candidate kParallel{
+    "parallel", "--set coupling.scheme=parallel --set coupling.predictor=linear", 1.0e-6, 1.0e-6};
 
 TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnRigidTrack) {
   const fs::path dir = freshDir("parallel_rigid");
@@ -198,18 +219,18 @@ TEST(PaperCaseParallelScheme, MatchesSerialReferenceOnSlabTrack) {
   fs::remove_all(dir);
 }
 
-// coupling.accept_on_loads (docs/performance.md §3): the dynamics keeps its answer to the loads
-// of the predicted motion. Motions: within 5e-6 of their largest value — the dynamics' answers to
-// loads 1e-8 apart differ by its Newton convergence (rel_tol 1e-6), measured 2.2e-6 in the tail
-// pitch (not the 1e-6 of the parallel path). Loads: within 2e-3 — the side forces are small in
-// the block-scaled loads norm of the tolerance, and the predicted motion's side force differs
-// from the fixed point's by the predictor's error (2.3e-3 relative) times its sensitivity to the
-// lateral motion, measured 8.1e-4 (head fy). The kinematics agree, the reported loads are those
-// the dynamics used.
+// The case as written (coupling.accept_on_loads with the quadratic predictor, docs/performance.md
+// §3): the dynamics keeps its answer to the loads of the predicted motion, which the fluid's
+// check finds within the loads tolerance of the fixed point's. Motions within the coupling
+// tolerance (1e-6) of their largest value: measured 2.6e-7 (head floor lateral acceleration).
+// Loads within 1e-6 of their block (measured 5e-9; against a column's own largest value the worst
+// is the head car's roll moment, 1.2e-4 of its 0.13 N·m). With the linear predictor the motions
+// differ by 2.2e-6 and the head side force by 8.1e-4 of its own largest value (the predictor's
+// error, 2.3e-3, times the side force's sensitivity to the lateral motion): why the case uses the
+// quadratic one.
 TEST(PaperCaseAcceptOnLoads, MatchesSerialReferenceOnSlabTrack) {
   const fs::path dir = freshDir("accept_on_loads_slab");
-  expectCandidateMatchesSerial(
-      dir, "slab", {"accept_on_loads", "coupling.accept_on_loads=true", 5.0e-6, 2.0e-3});
+  expectCandidateMatchesSerial(dir, "slab", {"as_written", "", 1.0e-6, 1.0e-6, true});
   fs::remove_all(dir);
 }
 

@@ -40,3 +40,7 @@ coupling:
   # start of the inflow ramp) made the first update of step 1 jump 2000x the residual; on two
   # processes the solver then failed (docs/openfoam.md, "Coupling").
   iqn_ils: {max_columns: 30, reuse_steps: 4, filter_epsilon: 1.0e-3}
+  # Every step re-advanced with the linear predictor, as measured (docs/openfoam.md); the paper
+  # case's accept_on_loads is for the tunnel1d loads, which hardly depend on the motion.
+  accept_on_loads: false
+  predictor: linear
