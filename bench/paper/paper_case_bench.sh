@@ -1,27 +1,28 @@
 #!/usr/bin/env bash
 # Wall time of the full coupled paper case (cases/paper/coupled_implicit.yaml: 3 cars, 360 km/h,
 # 480 m tunnel, 7562 steps of 1 ms, implicit IQN-ILS) with the three real nodes on this machine:
-# today's default path (the case as written, serial scheme) and a candidate fast path, run in turn
-# A B A B ... in the same call so that the ratio is measured back to back on a shared machine.
-# Prints each run's wall, the median walls and the median of the pairwise ratios, the mean
-# sub-iterations per step and the unconverged steps. Target (issue #16): a fast path in 7.5 s
-# or less on 2 cores, mean sub-iterations <= 2.2, 0 unconverged steps (docs/performance.md).
+# the reference path (the serial scheme re-advancing the dynamics after the fluid's second answer,
+# linear predictor: the paper case's setting before issue #16's fast path) and a candidate, run
+# in turn A B A B ... in the same call so that the ratio is measured back to back on a shared
+# machine. Prints each run's wall, the median walls and the median of the pairwise ratios, the
+# mean sub-iterations per step and the unconverged steps. Target (issue #16): the case in 7.5 s or
+# less on 2 cores, mean sub-iterations <= 2.2, 0 unconverged steps (docs/performance.md).
 #
-#   paper_case_bench.sh [CASE.yaml] [--pairs N] [--candidate accept_on_loads|parallel]
-#                       [--set KEY=VALUE]...
+#   paper_case_bench.sh [CASE.yaml] [--pairs N] [--candidate case|parallel] [--set KEY=VALUE]...
 #
-# Candidates (docs/performance.md §3): accept_on_loads (default; coupling.accept_on_loads=true:
-# the serial scheme accepts on the fluid's check of the dynamics' answer, one dynamics advance
-# fewer per step) or parallel (coupling.scheme=parallel: fluid and dynamics in the same
-# sub-iteration; not faster on a loaded machine).
+# Candidates (docs/performance.md §3): case (default: the case as written, i.e.
+# coupling.accept_on_loads with the quadratic predictor: one dynamics advance per step) or parallel
+# (coupling.scheme=parallel with the linear predictor: fluid and dynamics in the same sub-iteration).
+# One short run first fills the contact-table cache (docs/contact.md §3), so that no timed run
+# builds the table.
 #
-# --set is passed to both paths (e.g. --set dynamics.track.model=slab, --set run.t_end_s=1.5).
+# --set is passed to both paths (e.g. --set dynamics.track.model=rigid, --set run.t_end_s=1.5).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 case_file="$repo/cases/paper/coupled_implicit.yaml"
 pairs=2
-candidate=accept_on_loads
+candidate=case
 sets=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -32,10 +33,11 @@ while [ $# -gt 0 ]; do
     *) case_file="$1"; shift ;;
   esac
 done
+reference_sets=(--set coupling.accept_on_loads=false --set coupling.predictor=linear)
 case "$candidate" in
-  accept_on_loads) candidate_set="coupling.accept_on_loads=true" ;;
-  parallel) candidate_set="coupling.scheme=parallel" ;;
-  *) echo "paper_case_bench.sh: --candidate must be accept_on_loads or parallel, got '$candidate'" >&2
+  case) candidate_sets=() ;;
+  parallel) candidate_sets=(--set coupling.scheme=parallel --set coupling.predictor=linear) ;;
+  *) echo "paper_case_bench.sh: --candidate must be case or parallel, got '$candidate'" >&2
      exit 2 ;;
 esac
 tmp="$(mktemp -d)"
@@ -56,9 +58,10 @@ run_one() {
   echo "$start $end" >"$out/wall"
 }
 
+run_one warmup 0 --set run.t_end_s=0.01
 for i in $(seq 1 "$pairs"); do
-  run_one default "$i"
-  run_one fast "$i" --set "$candidate_set"
+  run_one default "$i" "${reference_sets[@]}"
+  run_one fast "$i" ${candidate_sets[@]+"${candidate_sets[@]}"}
 done
 
 /usr/bin/python3 - "$tmp" "$pairs" "$candidate" <<'PY'
@@ -81,7 +84,7 @@ def read(name, i):
 runs = {k: [read(k, i) for i in range(1, pairs + 1)] for k in ("default", "fast")}
 print(f"{'path':<26} {'steps':>6} {'mean sub-it.':>12} {'unconv.':>8} {'fluid ms':>9} "
       f"{'dyn. ms':>8} {'coupl. ms':>9} {'wall s (median)':>16} {'target s':>9}")
-label = {"default": "default (serial)", "fast": f"candidate ({candidate})"}
+label = {"default": "reference (serial)", "fast": f"candidate ({candidate})"}
 for k, rs in runs.items():
     r0 = rs[0]
     med = lambda f: statistics.median(r[f] for r in rs)
@@ -89,10 +92,10 @@ for k, rs in runs.items():
           f"{max(r['unconverged'] for r in rs):>8} {med('fluid'):>9.3f} {med('dyn'):>8.3f} "
           f"{med('coupler'):>9.3f} {med('wall'):>16.2f} {target if k == 'fast' else '':>9}")
 ratios = [d["wall"] / f["wall"] for d, f in zip(runs["default"], runs["fast"])]
-print(f"case {runs['default'][0]['case']}; walls default " +
+print(f"case {runs['default'][0]['case']}; walls reference " +
       " ".join(f"{r['wall']:.2f}" for r in runs["default"]) + " s, fast " +
       " ".join(f"{r['wall']:.2f}" for r in runs["fast"]) + " s")
-print(f"ratio default/fast, pair by pair: " + " ".join(f"{x:.3f}" for x in ratios) +
+print(f"ratio reference/candidate, pair by pair: " + " ".join(f"{x:.3f}" for x in ratios) +
       f"; median {statistics.median(ratios):.3f}")
 print("per-step columns (fluid, dyn., coupl.) are medians of the runs' mean iterations.csv "
       "wall_fluid_s, wall_dynamics_s, wall_coupler_s; in the parallel scheme the dynamics column "

@@ -2,8 +2,9 @@
 # The coupled paper case (cases/paper/coupled_implicit.yaml: 360 km/h, 480 m tunnel, slab track,
 # implicit IQN-ILS, the three real nodes) against the train length: N cars (head, N-2 middle
 # cars, tail; the middle cars take the paper case's middle-car length and load coefficients) for
-# S simulated seconds, on the default path and with coupling.accept_on_loads (docs/performance.md
-# §3). Prints per N: states are not known here, so the table gives the coupler's time-loop wall
+# S simulated seconds, on the reference path (coupling.accept_on_loads false, linear predictor:
+# the case's setting before issue #16's fast path) and as the case is written (accept_on_loads
+# with the quadratic predictor; docs/performance.md §3). Prints per N: states are not known here, so the table gives the coupler's time-loop wall
 # per simulated second (sum of iterations.csv wall_step_s / S), its per-car value, the mean
 # sub-iterations and unconverged steps, and the per-step fluid and dynamics ms. Target (issue
 # #16): growth with the train length no worse than linear.
@@ -51,9 +52,9 @@ PY
 
 for n in $cars_list; do
   f="$(make_case "$n")"
-  for path in default accept_on_loads; do
+  for path in reference case; do
     extra=()
-    [ "$path" = accept_on_loads ] && extra=(--set coupling.accept_on_loads=true)
+    [ "$path" = reference ] && extra=(--set coupling.accept_on_loads=false --set coupling.predictor=linear)
     RAILCOSIM_BIN="${RAILCOSIM_BIN:-$repo/build/bin}" "$repo/launch_scripts/run_case.sh" "$f" \
       --quiet --domain $(( 150 + RANDOM % 80 )) --output "$tmp/out-$n-$path" ${extra[@]+"${extra[@]}"} \
       >"$tmp/$n-$path.log" 2>&1 || { echo "train_length_bench.sh: $n cars ($path) failed:" >&2;
@@ -67,7 +68,7 @@ tmp, seconds, cars = sys.argv[1], float(sys.argv[2]), [int(c) for c in sys.argv[
 print("| cars | path | wall s per simulated s | per car | mean sub-it. | unconverged | fluid ms/step | dynamics ms/step |")
 print("|---|---|---|---|---|---|---|---|")
 for n in cars:
-    for path in ("default", "accept_on_loads"):
+    for path in ("reference", "case"):
         rows = list(csv.DictReader(open(f"{tmp}/out-{n}-{path}/iterations.csv")))[1:]
         wall = sum(float(r["wall_step_s"]) for r in rows) / seconds
         it = sum(int(r["iterations"]) for r in rows) / len(rows)
