@@ -50,6 +50,11 @@ class CoupledModel {
   /// state the model keeps outside its state file for those (the OpenFOAM node's time folders)
   /// may go. The node deletes its own state files of those steps itself.
   virtual void discardStatesBefore(std::uint32_t step) { (void)step; }
+  /// Called after each answer is published, before the next sample is read: work for a later
+  /// step that does not depend on the inputs may go here (the tunnel flow's look-ahead), off the
+  /// coupling's critical path. It must change no output and no state a redo or the next step
+  /// starts from (only what they would compute, bit for bit).
+  virtual void afterAnswer() {}
   /// Called once the coupler has accepted the step; the state stays at step.endTime().
   virtual void acceptStep(const StepInfo& step) { (void)step; }
 

@@ -284,6 +284,7 @@ void SolverNode<Model>::answer(const InMsg& m) {
   }
   output_->write(toMessage(out, makeHeader(options_.dds.runId, step_.step, k, expectedTime)));
   status_->progress(step_.step, k, expectedTime);
+  model_->afterAnswer();
 }
 
 template <class Model>

@@ -95,6 +95,7 @@ void TunnelFluidModel::advance(const railcosim::core::StepInfo& step) {
   }
   if (!(step.dt_s > 0.0)) throw std::invalid_argument("fluid model: dt_s must be positive");
   const double tEnd = step.endTime();
+  lastDt_s_ = step.dt_s;
   if (flow_) advanceFlowTo(tEnd);
   state_.time_s = tEnd;
   evaluateLoads(step.dt_s, step.step);
@@ -107,9 +108,29 @@ void TunnelFluidModel::advanceFlowTo(double tEnd) {
     flow_->setState(flowAtStepEnd_);
     return;
   }
+  // The look-ahead of the last step, if it started where this step starts and ends where it ends.
+  if (hasFlowAhead_ && flowAhead_.time_s == tEnd && flowCheckpoint_ &&
+      flowCheckpoint_->time_s == aheadFrom_s_) {
+    std::swap(flowAtStepEnd_, flowAhead_);
+    hasFlowAhead_ = false;
+    hasFlowAtStepEnd_ = true;
+    flow_->setState(flowAtStepEnd_);
+    return;
+  }
   flow_->advanceTo(tEnd);
   flowAtStepEnd_ = flow_->state();  // copy-assigns into the kept storage
   hasFlowAtStepEnd_ = true;
+}
+
+void TunnelFluidModel::afterAnswer() {
+  if (!flow_ || !hasFlowAtStepEnd_ || !(lastDt_s_ > 0.0)) return;
+  if (hasFlowAhead_ && aheadFrom_s_ == flowAtStepEnd_.time_s) return;  // a redo: done already
+  if (!lookahead_) lookahead_.emplace(*flow_);
+  lookahead_->setState(flowAtStepEnd_);
+  lookahead_->advanceTo(flowAtStepEnd_.time_s + lastDt_s_);
+  flowAhead_ = lookahead_->state();
+  aheadFrom_s_ = flowAtStepEnd_.time_s;
+  hasFlowAhead_ = true;
 }
 
 void TunnelFluidModel::evaluateLoads(double dt, std::uint64_t step) {
@@ -243,6 +264,8 @@ void TunnelFluidModel::saveState(railcosim::core::StateWriter& out) const {
 }
 
 void TunnelFluidModel::restoreState(railcosim::core::StateReader& in) {
+  hasFlowAtStepEnd_ = false;
+  hasFlowAhead_ = false;
   const std::size_t n = state_.cars.size();
   state_.time_s = in.number("fluid.t_s");
   const std::vector<double> lags = in.numbers("fluid.lags", static_cast<long>(4 * n));

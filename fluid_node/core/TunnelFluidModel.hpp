@@ -36,6 +36,11 @@ class TunnelFluidModel final : public railcosim::core::FluidModel {
   void saveState(railcosim::core::StateWriter& out) const override;
   void restoreState(railcosim::core::StateReader& in) override;
   void acceptStep(const railcosim::core::StepInfo& step) override;
+  /// The flow of the next step (same dt), from this step's end state: the next step's first
+  /// advance then only evaluates the car loads (docs/performance.md §3).
+  void afterAnswer() override;
+  /// A look-ahead is computed and not yet taken by a step (for tests).
+  bool lookAheadPending() const { return hasFlowAhead_; }
   std::vector<railcosim::core::ChannelInfo> channelCatalog() const override;
   std::vector<double> channelValues() const override { return channels_; }
 
@@ -86,6 +91,15 @@ class TunnelFluidModel final : public railcosim::core::FluidModel {
   /// same bits at a copy's cost. Cleared by saveCheckpoint (a new step) and restoreState.
   TunnelFlowSolver::State flowAtStepEnd_;
   bool hasFlowAtStepEnd_ = false;
+  /// Look-ahead (afterAnswer): the flow one more step of lastDt_ after flowAtStepEnd_, computed
+  /// by a copy of the solver; taken by the next step's advance when it starts at aheadFrom_s_
+  /// and ends exactly at flowAhead_.time_s — the same computation from the same state, done
+  /// while the coupler waits for the dynamics.
+  std::optional<TunnelFlowSolver> lookahead_;
+  TunnelFlowSolver::State flowAhead_;
+  bool hasFlowAhead_ = false;
+  double aheadFrom_s_ = 0.0;
+  double lastDt_s_ = 0.0;
   bool hasCheckpoint_ = false;
   std::vector<double> channels_;
 };

@@ -93,6 +93,46 @@ TEST(TunnelFluidModelTest, RedoFromCheckpointIsBitIdentical) {
   EXPECT_EQ(model.channelCatalog().size(), model.channelValues().size());
 }
 
+// The look-ahead (afterAnswer: the next step's flow computed while the coupler waits for the
+// dynamics) changes nothing: a model called as the node calls it (afterAnswer after every
+// answer, redos included) gives the same bits in every output and channel as one never called,
+// over 300 steps into the tunnel (the wave and the portal passage are in it), also after a step
+// of another dt (the look-ahead of the old dt is not taken) and with kinematics that change the
+// loads every sub-iteration. And it is taken: the first advance of every step uses the
+// look-ahead except the step of the other dt and the one after it (the look-ahead then had the
+// wrong dt).
+TEST(TunnelFluidModelTest, LookAheadOfTheNextStepsFlowIsBitIdentical) {
+  config::FluidCase fc = paperCase();
+  fc.spec.train.nose_start_x_m = -5.0;  // in the tunnel after 0.05 s
+  fc.spec.loads.buffeting.enabled = true;
+  TunnelFluidModel plain(fc.spec), ahead(fc.spec);
+  const std::size_t cars = fc.spec.train.cars.size();
+  double t = 0.0;
+  for (std::uint32_t n = 0; n < 300; ++n) {
+    railcosim::core::StepInfo step;
+    step.step = n;
+    step.t_s = t;
+    step.dt_s = n == 200 ? 0.5 * fc.dt_s : fc.dt_s;  // one shorter step
+    for (TunnelFluidModel* m : {&plain, &ahead}) {
+      m->saveCheckpoint();
+      for (int k = 0; k < 2; ++k) {
+        m->restoreCheckpoint();
+        m->setInputs(wobble(cars, step.endTime(), 0.01 * (k + 1)));
+        m->advance(step);
+        if (m == &ahead && k == 0) {
+          EXPECT_EQ(ahead.lookAheadPending(), n == 200 || n == 201) << "step " << n;
+        }
+        if (m == &ahead) m->afterAnswer();
+      }
+      m->acceptStep(step);
+    }
+    ASSERT_TRUE(sameBits(plain.outputs(), ahead.outputs())) << "step " << n;
+    ASSERT_EQ(plain.channelValues(), ahead.channelValues()) << "step " << n;
+    ASSERT_EQ(plain.flow()->state().time_s, ahead.flow()->state().time_s);
+    t = step.endTime();
+  }
+}
+
 struct Passage {
   std::vector<double> t;
   std::vector<railcosim::core::LoadSet> loads;
