@@ -221,10 +221,11 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
   dds_->status.set(msg::STATE_RUNNING, "running");
   const unsigned steps = settings_.steps();
   ProgressLine progress(settings_, options_.progressBar, firstStep, steps);
-  // The results row of accepted step n is written once step n + 1 has been advanced: the
-  // nodes' channel samples of step n (sent on ACCEPT_STEP n) then have arrived, and the
-  // coupler did not wait for them between the steps (docs/performance.md §3). A checkpoint
-  // step and the last step are written at once; a failure writes the pending row first.
+  // The results row of accepted step n is written in step n + 1, while the coupler waits for
+  // the dynamics' first answer: the nodes' channel samples of step n (sent on ACCEPT_STEP n)
+  // have arrived by then, and neither that wait nor the writing sits between the steps
+  // (docs/performance.md §3). A checkpoint step and the last step are written at once; a
+  // failure writes the pending row first.
   std::optional<PendingStep> pending;
   acceptSent_ = stats_.accepted;
   try {
@@ -238,17 +239,21 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
       dds_->status.progress(n, r.iterations - 1, r.time_s);
       publishReport(n, r);
       progress.report(n, r);
-      writePendingStep(pending);
+      writePendingStep(pending);  // if no wait for the dynamics wrote it
       const bool checkpoint = checkpoints_->due(n, steps);
       pending.emplace(PendingStep{n, std::move(r)});
       if (checkpoint) {
         const PendingStep step = *pending;
         writePendingStep(pending);
         takeCheckpoint(step.n, step.report, scheme);
+      } else {
+        dds_->transport.runWhileWaitingForDynamics([this, &pending] { writePendingStep(pending); });
       }
     }
+    dds_->transport.runWhileWaitingForDynamics(nullptr);
     writePendingStep(pending);
   } catch (...) {
+    dds_->transport.runWhileWaitingForDynamics(nullptr);
     writePendingAfterFailure(pending);
     throw;
   }

@@ -200,6 +200,11 @@ railcosim::core::LoadSet DdsCouplingTransport::receiveLoads(const railcosim::cor
 
 railcosim::core::KinematicsSet DdsCouplingTransport::receiveKinematics(
     const railcosim::core::StepInfo& step) {
+  if (whileWaiting_) {
+    const std::function<void()> task = std::move(whileWaiting_);
+    whileWaiting_ = nullptr;
+    task();
+  }
   const auto m =
       waitFor(kinematicsSolved_, step.step, step.iteration, nodes_.dynamics, "kinematics");
   try {

@@ -62,6 +62,10 @@ class DdsCouplingTransport final : public core::CouplingTransport {
                  const railcosim::core::LoadSet& applied) override;
   railcosim::core::LoadSet receiveLoads(const railcosim::core::StepInfo& step) override;
   railcosim::core::KinematicsSet receiveKinematics(const railcosim::core::StepInfo& step) override;
+  /// Work to do once, the next time the coupler waits for the dynamics' answer (the results row
+  /// of the last step, written while the dynamics advances instead of between the steps). It
+  /// runs before that wait; what it throws ends the step as the wait would. nullptr: none.
+  void runWhileWaitingForDynamics(std::function<void()> task) { whileWaiting_ = std::move(task); }
   void acceptStep(const railcosim::core::StepInfo& step) override;
 
   /// The initial outputs each solver publishes after configuring (iteration INITIAL_ITERATION).
@@ -89,6 +93,7 @@ class DdsCouplingTransport final : public core::CouplingTransport {
   railcosim::dds::Reader<msg::AeroLoads> loadsComputed_;
   railcosim::dds::TrustedSenders& trust_;
   std::function<void(const railcosim::dds::PeerInfo&, const std::string&)> onRefusal_;
+  std::function<void()> whileWaiting_;
   std::set<std::string> refused_;  ///< node@participant already refused
   double dt_s_ = 0.0;
   const std::atomic<bool>* stop_ = nullptr;

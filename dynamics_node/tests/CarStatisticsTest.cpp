@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics_node/core/vehicle/CarStatistics.hpp"
+#include "dynamics_node/core/vehicle/RideIndices.hpp"
 #include "dynamics_node/core/vehicle/SperlingWindows.hpp"
 
 namespace railcosim::dynamics::vehicle {
@@ -33,6 +34,47 @@ TEST(SperlingWindows, ShortRecordEqualsTheWholeRecordIndex) {
   SperlingWindows w(1e-3, CarStatistics::kSperlingWindow_s, RideIndices::Direction::Lateral);
   for (double x : a) w.add(x);
   EXPECT_EQ(w.result(), RideIndices::sperling(a, 1e-3, RideIndices::Direction::Lateral));
+}
+
+// The index from FFTW's lines equals the one from the direct DFT sum of its definition (the
+// implementation before FFTW), within rounding: a record of odd, non-smooth length (7561 samples:
+// FFTW's slowest kind), several tones off the DFT grid and an offset, both directions.
+// Tolerance 1e-12 relative: the two sums differ only in the order of their roundings.
+TEST(RideIndices, SperlingFromTheFftEqualsTheDirectDft) {
+  const std::size_t n = 7561;
+  const double dt = 1e-3;
+  std::vector<double> a(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) * dt;
+    a[i] = 0.3 + 0.05 * std::sin(2 * kPi * 0.77 * t) + 0.02 * std::sin(2 * kPi * 9.31 * t + 1.0) +
+           0.01 * std::cos(2 * kPi * 33.3 * t);
+  }
+  for (const auto dir : {RideIndices::Direction::Vertical, RideIndices::Direction::Lateral}) {
+    double mean = 0.0;
+    for (double x : a) mean += x / static_cast<double>(n);
+    const double T = static_cast<double>(n) * dt;
+    double sum = 0.0;
+    for (std::size_t k = static_cast<std::size_t>(std::ceil(0.5 * T));
+         k <= static_cast<std::size_t>(std::floor(40.0 * T)); ++k) {
+      double re = 0.0, im = 0.0;
+      const double w = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        re += (a[i] - mean) * std::cos(w * static_cast<double>(i));
+        im -= (a[i] - mean) * std::sin(w * static_cast<double>(i));
+      }
+      const double amp = 2.0 * std::hypot(re, im) / static_cast<double>(n) * 100.0;
+      const double f = static_cast<double>(k) / T;
+      const double F = dir == RideIndices::Direction::Vertical ? (f < 5.9    ? 0.325 * f * f
+                                                                  : f < 20.0 ? 400.0 / (f * f)
+                                                                             : 1.0)
+                                                               : (f < 5.4    ? 0.8 * f * f
+                                                                  : f < 26.0 ? 650.0 / (f * f)
+                                                                             : 1.0);
+      sum += amp * amp * amp * F / f;
+    }
+    const double direct = 0.896 * std::pow(sum, 0.1);
+    EXPECT_NEAR(RideIndices::sperling(a, dt, dir), direct, 1e-12 * direct);
+  }
 }
 
 // Maxima, rms about the mean, Q/P, ΔP/P, the wheelset lateral force against Prud'homme

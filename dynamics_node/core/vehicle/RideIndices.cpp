@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynamics_node/core/track/FftwPlan.hpp"
 #include "dynamics_node/core/vehicle/LateralStabilityMonitor.hpp"
 
 namespace railcosim::dynamics::vehicle {
@@ -28,19 +29,17 @@ double RideIndices::sperling(const std::vector<double>& acc, double dt_s, Direct
   for (double a : acc) mean += a;
   mean /= static_cast<double>(n);
   const double T = static_cast<double>(n) * dt_s;
-  const double pi = std::acos(-1.0);
+  // The DFT lines of the record by FFTW (X_k = sum a_i exp(-2 pi i k i / n)); only the 0.5-40 Hz
+  // lines are used. (Formerly a direct sum per line: the same lines, O(n) cos/sin per line,
+  // 0.4 s for the paper run's 18 indices at its end.)
+  track::FftwPlan fft(n, track::FftwPlan::Direction::RealToComplex);
+  for (std::size_t i = 0; i < n; ++i) fft.real()[i] = acc[i] - mean;
+  fft.execute();
   double sum = 0.0;
   const auto kMin = static_cast<std::size_t>(std::ceil(0.5 * T));
   const auto kMax = static_cast<std::size_t>(std::floor(std::min(40.0, 0.5 / dt_s) * T));
   for (std::size_t k = std::max<std::size_t>(kMin, 1); k <= kMax && k < n / 2; ++k) {
-    // Direct DFT line (only the 0.5–40 Hz lines are needed).
-    double re = 0.0, im = 0.0;
-    const double w = 2.0 * pi * static_cast<double>(k) / static_cast<double>(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = acc[i] - mean;
-      re += a * std::cos(w * static_cast<double>(i));
-      im -= a * std::sin(w * static_cast<double>(i));
-    }
+    const double re = fft.spectrum()[k][0], im = fft.spectrum()[k][1];
     const double amp_cm = 2.0 * std::hypot(re, im) / static_cast<double>(n) * 100.0;
     const double f = static_cast<double>(k) / T;
     sum += amp_cm * amp_cm * amp_cm * weighting(f, direction) / f;
