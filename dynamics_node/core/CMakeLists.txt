@@ -44,8 +44,10 @@ set(_table_sources
   contact/KalkerCoefficients.hpp contact/KalkerCoefficients.cpp contact/ContactTable.hpp
   contact/ContactTable.cpp)
 list(TRANSFORM _table_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(_digest_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(_digest ${_digest_dir}/railcosim_contact_sources_digest.hpp)
+# Generated under a path from the project root, as every include of the tree is
+# (tests/architecture/check_architecture.py lists it among the generated headers).
+set(_digest_dir ${CMAKE_BINARY_DIR}/generated)
+set(_digest ${_digest_dir}/dynamics_node/core/contact/ContactSourcesDigest.hpp)
 add_custom_command(
   OUTPUT ${_digest}
   COMMAND ${CMAKE_COMMAND} "-DOUT=${_digest}" "-DSOURCES=${_table_sources}"

@@ -29,7 +29,9 @@ if not files:  # not a git checkout (a source tarball, an export): walk the tree
 OWN_ROOT = ("simple_dynamics_node/", "openfoam_fluid_node/foam/")
 CORES = ("common/core/", "coupler_node/core/", "fluid_node/core/", "dynamics_node/core/")
 FORBIDDEN_IN_CORE = re.compile(r"^<(fastdds|fastrtps|fastcdr|yaml-cpp|CLI|spdlog)/")
-GENERATED = re.compile(r"^Railcosim\w*\.h$")  # IDL types, generated into the build folder
+# Generated into the build folder: the IDL types, and the contact table's source digest
+# (dynamics_node/core/CMakeLists.txt).
+GENERATED = re.compile(r"^(Railcosim\w*\.h|dynamics_node/core/contact/ContactSourcesDigest\.hpp)$")
 
 def expected_namespace(path):
     parts = path.split("/")

@@ -11,7 +11,7 @@
 #endif
 
 #include "common/core/Checksum.hpp"
-#include "railcosim_contact_sources_digest.hpp"  // generated (core/CMakeLists.txt)
+#include "dynamics_node/core/contact/ContactSourcesDigest.hpp"  // generated (core/CMakeLists.txt)
 
 namespace railcosim::dynamics::contact {
 namespace {
