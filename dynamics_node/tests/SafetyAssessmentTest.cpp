@@ -109,6 +109,22 @@ TEST(SafetyAssessment, WindowIsTwoMetresOfTrack) {
   EXPECT_EQ(SafetyAssessment(1e-3, 50.0, filled(65e3)).windowSamples(), 40u);
 }
 
+// A speed change (the critical-speed run lowers the speed step by step) gives the windows the
+// length of the new speed: 20 samples at 100 m/s, 40 after setSpeed(50 m/s); the 3 ms flange
+// spike of the test below then averages to 1.0·3/40 = 0.075, not 0.15.
+TEST(SafetyAssessment, ASpeedChangeGivesTheWindowTheNewLength) {
+  const double dt = 1e-3, q0 = 65e3;
+  SafetyAssessment a(dt, 100.0, filled(q0));
+  a.setSpeed(50.0);
+  EXPECT_EQ(a.windowSamples(), 40u);
+  for (int i = 0; i < 1000; ++i) {
+    auto y = filled(0.0);
+    if (i >= 500 && i < 503) y[0] = q0;
+    a.add(y, filled(q0));
+  }
+  EXPECT_NEAR(a.result().derailmentQuotient2m, 0.075, 0.015);
+}
+
 // A 50 Hz P2 swing of ±40 % of the static load (raw ΔP/P = 0.4) is cut by the 20 Hz filter to
 // 0.4·|H(50 Hz)| = 0.00996; a 5 Hz swing of the same size passes (|H(5 Hz)| = 0.99998). The
 // raw unloading of the same signal is 0.4.

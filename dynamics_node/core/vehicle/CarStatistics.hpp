@@ -34,6 +34,8 @@ class CarStatistics {
                 double speed_mps);
   void add(const Sample& s);
   CarSummary summary() const;
+  /// A new running speed: the EN 14363 2 m windows follow it (SafetyAssessment::setSpeed).
+  void setSpeed(double speed_mps) { assessment_.setSpeed(speed_mps); }
   /// Restart: every streamed statistic, bit for bit (name and static loads come from the model).
   void saveState(core::StateWriter& out, const std::string& name) const;
   void restoreState(core::StateReader& in, const std::string& name);

@@ -18,13 +18,20 @@ std::size_t windowLength(double dt_s, double speed_mps) {
 
 SafetyAssessment::SafetyAssessment(double dt_s, double speed_mps,
                                    const std::array<double, 8>& staticWheelLoad_N)
-    : static_N_(staticWheelLoad_N),
+    : dt_s_(dt_s),
+      static_N_(staticWheelLoad_N),
       filter_(ButterworthLowPass::applies(kCutoff_Hz, dt_s)),
       minLoad_(1e300) {
   if (filter_) {
     for (int i = 0; i < 16; ++i) lowPass_.emplace_back(kCutoff_Hz, dt_s);
   }
   const std::size_t n = windowLength(dt_s, speed_mps);
+  ratio_.assign(8, SlidingMean(n));
+  sumY_.assign(4, SlidingMean(n));
+}
+
+void SafetyAssessment::setSpeed(double speed_mps) {
+  const std::size_t n = windowLength(dt_s_, speed_mps);
   ratio_.assign(8, SlidingMean(n));
   sumY_.assign(4, SlidingMean(n));
 }

@@ -41,6 +41,9 @@ class SafetyAssessment {
   /// One sample: rail-on-wheel lateral (Y) and vertical (Q) forces of the 8 wheels [N].
   void add(const std::array<double, 8>& lateral_N, const std::array<double, 8>& vertical_N);
   Result result() const;
+  /// A new running speed (the critical-speed run's falling speed): the 2 m windows get the
+  /// length of the new speed and start empty; the maxima found so far stay.
+  void setSpeed(double speed_mps);
   /// Samples in the 2 m window.
   std::size_t windowSamples() const { return ratio_.front().length(); }
   void saveState(core::StateWriter& out, const std::string& name) const;
@@ -49,6 +52,7 @@ class SafetyAssessment {
  private:
   double filtered(std::size_t i, double x);
 
+  double dt_s_;
   std::array<double, 8> static_N_;
   bool filter_;  // false where 20 Hz is at or above the Nyquist frequency (nothing to remove)
   std::vector<ButterworthLowPass> lowPass_;  // 8 lateral, then 8 vertical

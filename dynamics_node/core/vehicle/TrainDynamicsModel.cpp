@@ -227,6 +227,7 @@ void TrainDynamicsModel::setSpeed(double speed_mps) {
   derived_.valid = false;
   integrator_->dropHistory();
   spec_.speed_mps = speed_mps;
+  for (CarStatistics& s : stats_) s.setSpeed(speed_mps);  // the 2 m windows (EN 14363)
   relinearise();
 }
 
