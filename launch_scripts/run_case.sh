@@ -187,8 +187,12 @@ coupler_pid=$!
 
 # Waits below poll with a sleep that forks nothing (a read with a timeout on a pipe no one
 # writes to), so that the end of a run is seen within 50 ms at no cost.
-exec {nap_fd}<> <(:)
-nap() { read -r -t "$1" -u "$nap_fd" _ 2>/dev/null || :; }
+# Without /dev/fd (no procfs) the pipe cannot be opened: plain sleep then.
+nap_fd=""
+{ exec {nap_fd}<> <(:); } 2>/dev/null || nap_fd=""  # (the braces keep stderr for the script)
+nap() {
+  if [ -n "$nap_fd" ]; then read -r -t "$1" -u "$nap_fd" _ 2>/dev/null || :; else sleep "$1"; fi
+}
 deadline=$(( SECONDS + timeout_s ))
 coupler_status=""
 coupler_raw=0

@@ -54,20 +54,23 @@ std::vector<core::ChannelColumn> ChannelCollector::merge(
   return columns;
 }
 
-std::vector<double> ChannelCollector::collect(std::uint32_t step, std::uint32_t iteration) {
+std::vector<double> ChannelCollector::collect(std::uint32_t step, std::uint32_t iteration,
+                                              std::optional<double> wait_s) {
   std::vector<double> values;
   for (const auto& n : channelNodes_) {
     const auto match = [&](const msg::ChannelSample& s) {
       return s.node().to_string() == n && s.header().step() == step &&
              s.header().iteration() == iteration;
     };
-    const auto until = Clock::now() + std::chrono::milliseconds(
-                                          static_cast<long>(settings_.timeouts.sample_s * 1e3));
+    const auto until = Clock::now() + std::chrono::milliseconds(static_cast<long>(
+                                          wait_s.value_or(settings_.timeouts.sample_s) * 1e3));
     std::optional<msg::ChannelSample> s;
     while (!(s = channels_.takeFirst(match))) {
       if (Clock::now() > until) {
         throw core::CouplingError("no channels from node '" + n + "' for step " +
-                                  std::to_string(step) + " within run.timeouts.sample_s");
+                                  std::to_string(step) +
+                                  (wait_s ? " within " + std::to_string(*wait_s) + " s"
+                                          : std::string(" within run.timeouts.sample_s")));
       }
       inbox_.waitUntil(Clock::now() + std::chrono::milliseconds(100),
                        [&] { return channels_.any(match); });

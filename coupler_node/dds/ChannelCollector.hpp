@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,10 @@ class ChannelCollector {
   /// How many nodes published a catalog (after merge()).
   std::size_t catalogsFound() const { return catalogsFound_; }
   /// The channel values of one step and iteration. Throws CouplingError if a node sends none
-  /// within run.timeouts.sample_s, or another number of values than its catalog declares.
-  std::vector<double> collect(std::uint32_t step, std::uint32_t iteration);
+  /// within run.timeouts.sample_s (or within wait_s, when given: the failure path's short wait),
+  /// or another number of values than its catalog declares.
+  std::vector<double> collect(std::uint32_t step, std::uint32_t iteration,
+                              std::optional<double> wait_s = std::nullopt);
 
  private:
   railcosim::dds::Reader<msg::ChannelSample>& channels_;

@@ -226,32 +226,35 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
   // have arrived by then, and neither that wait nor the writing sits between the steps
   // (docs/performance.md §3). A checkpoint step and the last step are written at once; a
   // failure writes the pending row first.
-  std::optional<PendingStep> pending;
+  std::deque<PendingStep> pending;
   acceptSent_ = stats_.accepted;
+  acceptSentTime_s_ = stats_.lastTime_s;
   try {
     for (unsigned n = firstStep; n < steps; ++n) {
       if (stop.load()) throw core::CouplingError("interrupted by the user (SIGINT/SIGTERM)");
       core::StepReport r = scheme.advance(n);
-      acceptSent_ = n + 1;  // ACCEPT_STEP n is on the wire
+      acceptSent_ = n + 1;  // ACCEPT_STEP n is on the wire: from here on its row must be written
+      acceptSentTime_s_ = r.time_s;
+      pending.push_back(PendingStep{n, std::move(r)});
+      const core::StepReport& report = pending.back().report;
       // Statuses, intruders, lost nodes: once per step (the waits for answers look only when
       // one lasts 100 ms, and the channels no longer make the coupler wait between steps).
       dds_->transport.checkNodes();
-      dds_->status.progress(n, r.iterations - 1, r.time_s);
-      publishReport(n, r);
-      progress.report(n, r);
-      writePendingStep(pending);  // if no wait for the dynamics wrote it
-      const bool checkpoint = checkpoints_->due(n, steps);
-      pending.emplace(PendingStep{n, std::move(r)});
-      if (checkpoint) {
-        const PendingStep step = *pending;
-        writePendingStep(pending);
+      dds_->status.progress(n, report.iterations - 1, report.time_s);
+      publishReport(n, report);
+      progress.report(n, report);
+      if (checkpoints_->due(n, steps)) {
+        const PendingStep step = pending.back();
+        writePendingSteps(pending);
         takeCheckpoint(step.n, step.report, scheme);
       } else {
-        dds_->transport.runWhileWaitingForDynamics([this, &pending] { writePendingStep(pending); });
+        // Rows still pending (no wait for the dynamics wrote them) wait for this step's.
+        dds_->transport.runWhileWaitingForDynamics(
+            [this, &pending] { writePendingSteps(pending); });
       }
     }
     dds_->transport.runWhileWaitingForDynamics(nullptr);
-    writePendingStep(pending);
+    writePendingSteps(pending);
   } catch (...) {
     dds_->transport.runWhileWaitingForDynamics(nullptr);
     writePendingAfterFailure(pending);
@@ -259,24 +262,27 @@ void CouplerApp::runTimeLoop(const std::atomic<bool>& stop, const InitialState& 
   }
 }
 
-void CouplerApp::writePendingStep(std::optional<PendingStep>& pending) {
-  if (!pending) return;
-  const PendingStep step = std::move(*pending);
-  pending.reset();  // a failed write is not tried again
-  const core::StepReport& r = step.report;
-  const auto ch = channels_->collect(step.n, 0);
-  results_->writeState(step.n, r.time_s, r.iterations, r.converged, r.kinematics, r.loads, ch);
-  results_->writeIterations(r);
-  stats_.add(r);
+void CouplerApp::writePendingSteps(std::deque<PendingStep>& pending, std::optional<double> wait_s) {
+  while (!pending.empty()) {
+    const PendingStep step = std::move(pending.front());
+    pending.pop_front();  // a failed write is not tried again
+    const core::StepReport& r = step.report;
+    const auto ch = channels_->collect(step.n, 0, wait_s);
+    results_->writeState(step.n, r.time_s, r.iterations, r.converged, r.kinematics, r.loads, ch);
+    results_->writeIterations(r);
+    stats_.add(r);
+  }
 }
 
-void CouplerApp::writePendingAfterFailure(std::optional<PendingStep>& pending) noexcept {
-  if (!pending) return;
-  const unsigned n = pending->n;
+void CouplerApp::writePendingAfterFailure(std::deque<PendingStep>& pending) noexcept {
+  if (pending.empty()) return;
+  const unsigned first = pending.front().n;
+  const unsigned last = pending.back().n;
   try {
-    writePendingStep(pending);
+    writePendingSteps(pending, 2.0);
   } catch (const std::exception& e) {
-    spdlog::error("the results of accepted step {} are not written: {}", n, e.what());
+    spdlog::error("the results of accepted steps {}..{} are not all written: {}", first, last,
+                  e.what());
   }
 }
 
@@ -360,8 +366,9 @@ int CouplerApp::abort(const std::exception& e, const std::atomic<bool>& stop) {
   try {
     // The steps the nodes were told to accept (their count, docs/protocol.md §4); the
     // results may hold one or two fewer.
-    dds_->transport.sendControl(msg::ABORT, std::max(stats_.accepted, acceptSent_),
-                                stats_.lastTime_s, abortReason_);
+    const bool ahead = acceptSent_ > stats_.accepted;
+    dds_->transport.sendControl(msg::ABORT, ahead ? acceptSent_ : stats_.accepted,
+                                ahead ? acceptSentTime_s_ : stats_.lastTime_s, abortReason_);
     dds_->status.set(msg::STATE_ABORTED, abortReason_);
   } catch (const std::exception& e2) {
     spdlog::warn("could not publish ABORT: {}", e2.what());

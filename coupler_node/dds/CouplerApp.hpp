@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -74,10 +75,13 @@ class CouplerApp {
     unsigned n = 0;
     core::StepReport report;
   };
-  /// Collects the pending step's channels and writes its results row; clears `pending`.
-  void writePendingStep(std::optional<PendingStep>& pending);
-  /// The same on the failure path: a second failure is logged, not thrown.
-  void writePendingAfterFailure(std::optional<PendingStep>& pending) noexcept;
+  /// Collects the pending steps' channels and writes their results rows, oldest first; each
+  /// leaves `pending` before its row is written (a failed write is not tried again). wait_s:
+  /// how long to wait for channels that have not arrived (default run.timeouts.sample_s).
+  void writePendingSteps(std::deque<PendingStep>& pending,
+                         std::optional<double> wait_s = std::nullopt);
+  /// The same on the failure path, waiting at most 2 s for channels: a failure is logged.
+  void writePendingAfterFailure(std::deque<PendingStep>& pending) noexcept;
   /// The step's CouplingReport on railcosim/coupling.
   void publishReport(unsigned n, const core::StepReport& r);
   /// The checkpoint of accepted step n (results synced first).
@@ -101,6 +105,7 @@ class CouplerApp {
   RunStats stats_;
   std::string abortReason_;
   unsigned acceptSent_ = 0;          ///< steps whose ACCEPT_STEP was sent (ABORT carries it)
+  double acceptSentTime_s_ = 0.0;    ///< the end time of the last of them
   std::unique_ptr<RunNodes> nodes_;  ///< once bound
   std::optional<output::ResultsWriter> results_;  ///< its failures end the run
   /// A restart: the checkpoint restored. Until the nodes restored (restartPending_), an

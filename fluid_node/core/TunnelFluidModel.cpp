@@ -96,6 +96,7 @@ void TunnelFluidModel::advance(const railcosim::core::StepInfo& step) {
   if (!(step.dt_s > 0.0)) throw std::invalid_argument("fluid model: dt_s must be positive");
   const double tEnd = step.endTime();
   lastDt_s_ = step.dt_s;
+  lastStep_ = step.step;
   if (flow_) advanceFlowTo(tEnd);
   state_.time_s = tEnd;
   evaluateLoads(step.dt_s, step.step);
@@ -125,9 +126,16 @@ void TunnelFluidModel::advanceFlowTo(double tEnd) {
 void TunnelFluidModel::afterAnswer() {
   if (!flow_ || !hasFlowAtStepEnd_ || !(lastDt_s_ > 0.0)) return;
   if (hasFlowAhead_ && aheadFrom_s_ == flowAtStepEnd_.time_s) return;  // a redo: done already
+  // Only on the coupler's time grid (t = step·dt, end = t + dt; docs/protocol.md §4), where the
+  // next step's end is known exactly; elsewhere a look-ahead could not be taken.
+  const double dt = lastDt_s_;
+  if (flowAtStepEnd_.time_s != static_cast<double>(lastStep_) * dt + dt) return;
   if (!lookahead_) lookahead_.emplace(*flow_);
   lookahead_->setState(flowAtStepEnd_);
-  lookahead_->advanceTo(flowAtStepEnd_.time_s + lastDt_s_);
+  // The next step's end as the coupler computes it: the look-ahead is taken only when it ends
+  // exactly there, and t_n + dt + dt differs from (n + 1)·dt + dt in the last bit for about a
+  // third of the steps.
+  lookahead_->advanceTo(static_cast<double>(lastStep_ + 1) * dt + dt);
   flowAhead_ = lookahead_->state();
   aheadFrom_s_ = flowAtStepEnd_.time_s;
   hasFlowAhead_ = true;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,6 +101,7 @@ class TunnelFluidModel final : public railcosim::core::FluidModel {
   bool hasFlowAhead_ = false;
   double aheadFrom_s_ = 0.0;
   double lastDt_s_ = 0.0;
+  std::uint32_t lastStep_ = 0;
   bool hasCheckpoint_ = false;
   std::vector<double> channels_;
 };

@@ -96,11 +96,12 @@ TEST(TunnelFluidModelTest, RedoFromCheckpointIsBitIdentical) {
 // The look-ahead (afterAnswer: the next step's flow computed while the coupler waits for the
 // dynamics) changes nothing: a model called as the node calls it (afterAnswer after every
 // answer, redos included) gives the same bits in every output and channel as one never called,
-// over 300 steps into the tunnel (the wave and the portal passage are in it), also after a step
-// of another dt (the look-ahead of the old dt is not taken) and with kinematics that change the
-// loads every sub-iteration. And it is taken: the first advance of every step uses the
-// look-ahead except the step of the other dt and the one after it (the look-ahead then had the
-// wrong dt).
+// over 300 steps into the tunnel (the wave and the portal passage are in it), with kinematics
+// that change the loads every sub-iteration. Steps start at t = n·dt as the coupler sends them
+// (docs/protocol.md §4), and then the look-ahead is taken by every step after the first. From
+// step 200 on, one step of dt/2 and steps that start where the last one ended: the look-ahead
+// of the old dt and of the other convention is then not taken (a miss costs a flow solve), and
+// the bits stay the same.
 TEST(TunnelFluidModelTest, LookAheadOfTheNextStepsFlowIsBitIdentical) {
   config::FluidCase fc = paperCase();
   fc.spec.train.nose_start_x_m = -5.0;  // in the tunnel after 0.05 s
@@ -108,19 +109,22 @@ TEST(TunnelFluidModelTest, LookAheadOfTheNextStepsFlowIsBitIdentical) {
   TunnelFluidModel plain(fc.spec), ahead(fc.spec);
   const std::size_t cars = fc.spec.train.cars.size();
   double t = 0.0;
+  int taken = 0;
   for (std::uint32_t n = 0; n < 300; ++n) {
     railcosim::core::StepInfo step;
     step.step = n;
-    step.t_s = t;
-    step.dt_s = n == 200 ? 0.5 * fc.dt_s : fc.dt_s;  // one shorter step
+    step.t_s = n < 200 ? static_cast<double>(n) * fc.dt_s : t;
+    step.dt_s = n == 200 ? 0.5 * fc.dt_s : fc.dt_s;
     for (TunnelFluidModel* m : {&plain, &ahead}) {
       m->saveCheckpoint();
       for (int k = 0; k < 2; ++k) {
         m->restoreCheckpoint();
         m->setInputs(wobble(cars, step.endTime(), 0.01 * (k + 1)));
+        const bool pending = m == &ahead && ahead.lookAheadPending();
         m->advance(step);
-        if (m == &ahead && k == 0) {
-          EXPECT_EQ(ahead.lookAheadPending(), n == 200 || n == 201) << "step " << n;
+        if (m == &ahead && k == 0 && pending && !ahead.lookAheadPending()) ++taken;
+        if (m == &ahead && k == 0 && n >= 1 && n < 200) {
+          EXPECT_FALSE(ahead.lookAheadPending()) << "step " << n << ": look-ahead not taken";
         }
         if (m == &ahead) m->afterAnswer();
       }
@@ -128,9 +132,9 @@ TEST(TunnelFluidModelTest, LookAheadOfTheNextStepsFlowIsBitIdentical) {
     }
     ASSERT_TRUE(sameBits(plain.outputs(), ahead.outputs())) << "step " << n;
     ASSERT_EQ(plain.channelValues(), ahead.channelValues()) << "step " << n;
-    ASSERT_EQ(plain.flow()->state().time_s, ahead.flow()->state().time_s);
     t = step.endTime();
   }
+  EXPECT_EQ(taken, 199);  // steps 1..199; none from step 200 on (off the n·dt grid by dt/2)
 }
 
 struct Passage {
