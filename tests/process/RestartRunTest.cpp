@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -44,7 +46,10 @@ ProcessResult restart(const fs::path& dir, const std::string& extra = "") {
 /// Starts a 1 s run, waits until the checkpoint of step 199 is complete, kills `victim` (the
 /// regex of its command line, unique by the run id) with SIGKILL and waits for run_case.sh.
 ProcessResult runAndKill(const fs::path& out, const std::string& victim) {
-  const std::string runId = "kill" + std::to_string(randomDomain()) + out.filename().string();
+  // Unique per test process: two of these tests run at once under ctest -j, and a shared run id
+  // let one test's pgrep kill the other's node (seen once: 1 in 200 with a random number alone).
+  const std::string runId = "kill-" + victim.substr(0, 3) + "-" + std::to_string(::getpid()) + "-" +
+                            std::to_string(randomDomain());
   const std::string marker = (out / "checkpoints/coupler/step-000000199.state").string();
   std::string pattern = victim;
   pattern.insert(0, "[").insert(2, "]");  // "[d]ynamics_node": never matches this shell itself
