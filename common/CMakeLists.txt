@@ -9,7 +9,8 @@ add_library(railcosim_core STATIC
   core/BodySets.cpp
   core/StateWriter.cpp
   core/StateReader.cpp
-  core/StateFile.cpp)
+  core/StateFile.cpp
+  core/WriteAll.cpp)
 target_include_directories(railcosim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_core PUBLIC Eigen3::Eigen)
 railcosim_warnings(railcosim_core)

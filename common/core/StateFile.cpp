@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/core/CheckpointError.hpp"
+#include "common/core/WriteAll.hpp"
 
 namespace railcosim::core {
 namespace {
@@ -30,17 +31,10 @@ StateFileInfo StateFile::write(const std::filesystem::path& path, const StateWri
   const std::filesystem::path tmp = folder / ("." + path.filename().string() + ".tmp");
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) osFail(path, "cannot create " + tmp.filename().string(), errno);
-  std::size_t done = 0;
-  while (done < image.size()) {
-    const ssize_t n = ::write(fd, image.data() + done, image.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      osFail(path, "write failed", err);
-    }
-    done += static_cast<std::size_t>(n);
+  if (const int err = writeAll(fd, image); err != 0) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    osFail(path, "write failed", err);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const int err = errno;

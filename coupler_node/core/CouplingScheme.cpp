@@ -81,11 +81,7 @@ void CouplingScheme::restoreState(railcosim::core::StateReader& in) {
 }
 
 StepReport CouplingScheme::advance(unsigned step) {
-  railcosim::core::StepInfo info;
-  info.step = step;
-  info.iteration = 0;
-  info.t_s = static_cast<double>(step) * settings_.dt_s;
-  info.dt_s = settings_.dt_s;
+  railcosim::core::StepInfo info = railcosim::core::StepInfo::onGrid(step, settings_.dt_s);
   const auto t0 = Clock::now();
   transport_.beginStep(info);
   StepReport report;

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/core/WriteAll.hpp"
 #include "dynamics_node/core/contact/ContactTableKey.hpp"
 
 namespace railcosim::dynamics::io {
@@ -313,17 +314,10 @@ bool ContactTableCache::write(const std::string& key, const contact::ContactTabl
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) return fail("cannot create a temporary file", errno);
   ::fchmod(fd, 0644);  // mkstemp makes it 0600; the cache holds nothing private
-  std::size_t done = 0;
-  while (done < image.size()) {
-    const ssize_t n = ::write(fd, image.data() + done, image.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return fail("write failed", err);
-    }
-    done += static_cast<std::size_t>(n);
+  if (const int err = railcosim::core::writeAll(fd, image); err != 0) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    return fail("write failed", err);
   }
   if (::close(fd) != 0) {
     const int err = errno;

@@ -111,7 +111,8 @@ TEST(SafetyAssessment, WindowIsTwoMetresOfTrack) {
 
 // A speed change (the critical-speed run lowers the speed step by step) gives the windows the
 // length of the new speed: 20 samples at 100 m/s, 40 after setSpeed(50 m/s); the 3 ms flange
-// spike of the test below then averages to 1.0·3/40 = 0.075, not 0.15.
+// spike of the test below then averages to 1.0·3/40 = 0.075, not 0.15 (tolerance 0.015: the
+// 20 Hz filter spreads the 3 ms spike, as in that test; it keeps 0.15 out by a factor of 5).
 TEST(SafetyAssessment, ASpeedChangeGivesTheWindowTheNewLength) {
   const double dt = 1e-3, q0 = 65e3;
   SafetyAssessment a(dt, 100.0, filled(q0));

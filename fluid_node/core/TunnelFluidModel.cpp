@@ -128,14 +128,14 @@ void TunnelFluidModel::afterAnswer() {
   if (hasFlowAhead_ && aheadFrom_s_ == flowAtStepEnd_.time_s) return;  // a redo: done already
   // Only on the coupler's time grid (t = step·dt, end = t + dt; docs/protocol.md §4), where the
   // next step's end is known exactly; elsewhere a look-ahead could not be taken.
-  const double dt = lastDt_s_;
-  if (flowAtStepEnd_.time_s != static_cast<double>(lastStep_) * dt + dt) return;
+  using railcosim::core::StepInfo;
+  if (flowAtStepEnd_.time_s != StepInfo::onGrid(lastStep_, lastDt_s_).endTime()) return;
   if (!lookahead_) lookahead_.emplace(*flow_);
   lookahead_->setState(flowAtStepEnd_);
   // The next step's end as the coupler computes it: the look-ahead is taken only when it ends
   // exactly there, and t_n + dt + dt differs from (n + 1)·dt + dt in the last bit for about a
   // third of the steps.
-  lookahead_->advanceTo(static_cast<double>(lastStep_ + 1) * dt + dt);
+  lookahead_->advanceTo(StepInfo::onGrid(lastStep_ + 1, lastDt_s_).endTime());
   flowAhead_ = lookahead_->state();
   aheadFrom_s_ = flowAtStepEnd_.time_s;
   hasFlowAhead_ = true;
