@@ -71,8 +71,10 @@ run_ns() {  # label, folder, options
   elif [ $st -ne 0 ]; then printf "%-34s %s\n" "$label" "failed (exit $st)"; cat "$out.out"
   else row "$label" "$out"; fi
 }
-run_ns "namespaces, UDP, multicast" "$tmp/ns-mc" --discovery multicast
-run_ns "namespaces, UDP, Discovery Server" "$tmp/ns-ds" --discovery server
+# run_distributed.sh runs with DDS-Security unless told --insecure; the Discovery Server has no
+# identity, so that row is plain DDS.
+run_ns "namespaces, UDP, multicast, secure" "$tmp/ns-mc" --discovery multicast
+run_ns "namespaces, UDP, Discovery Server" "$tmp/ns-ds" --discovery server --insecure
 for l in "${losses[@]}"; do
-  run_ns "namespaces, UDP, $l % loss" "$tmp/ns-loss$l" --discovery multicast --loss "$l"
+  run_ns "namespaces, UDP, $l % loss, secure" "$tmp/ns-loss$l" --discovery multicast --loss "$l"
 done

@@ -165,6 +165,15 @@ fdds::DataWriterQos Participant::writerQos(TopicKind kind) const {
   q.reliability().max_blocking_time = {5, 0};
   // A short heartbeat period keeps a lost sample from stalling a sub-iteration for seconds.
   q.reliable_writer_qos().times.heartbeatPeriod = {0, 20000000};
+  // Writer-local settings, no part of QoS matching (any reader matches): a keep-last history is
+  // always full, so Fast DDS would piggyback a HEARTBEAT on every sample (and every reader answer
+  // it), and a nack-suppression time of 0 wakes the writer's event thread after every send, which
+  // then contends for the writer's lock with the next write. Repair of a lost packet waits for the
+  // periodic heartbeat instead (one or two periods, 20-40 ms); per step of the paper case the two
+  // cost 0.2 ms of a 1.0 ms step (docs/performance.md §3, docs/distributed.md §2).
+  q.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  q.reliable_writer_qos().times.nackSupressionDuration =
+      q.reliable_writer_qos().times.heartbeatPeriod;
   switch (kind) {
     case TopicKind::Case:
     case TopicKind::Durable:

@@ -1,6 +1,6 @@
-# Tests of the shared libraries. PeerDirectory is tested over DDS inside one process (its
-# participants on a random domain); the support headers of tests/ give the random domain.
-add_executable(railcosim_common_tests PeerDirectoryTest.cpp)
+# Tests of the shared libraries. PeerDirectory and the writer QoS are tested over DDS inside one
+# process (their participants on a random domain); the support headers of tests/ give the domain.
+add_executable(railcosim_common_tests PeerDirectoryTest.cpp WriterQosTest.cpp)
 target_include_directories(railcosim_common_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcosim_common_tests PRIVATE railcosim_dds GTest::gtest_main)
 target_compile_definitions(railcosim_common_tests PRIVATE RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
