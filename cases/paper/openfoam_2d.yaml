@@ -4,10 +4,12 @@
 # sits in a 23.1 m high 2D tunnel, one cell thick in y and 3.03 m (= 11.2 m² / 3.7 m) wide.
 #
 # Cost: 494 403 cells (background 0.25 m, cars 0.1 m). Measured on one core of the 2-core
-# development machine (loaded): 10.6–24 s CPU per time step (21–49 µs per cell-step,
-# docs/openfoam.md "Benchmark"). Projected: 7562 steps × about 4 sub-iterations = 3–7e5
-# core-seconds (80–200 h on one core). Run it on a cluster node (fluid.openfoam.processes,
-# hierarchical split in z).
+# development machine (loaded): 10.6–24 s CPU per time step (21–49 µs per cell-step); a train
+# case on the quiet machine: 9 µs per cell-step (docs/openfoam.md "Benchmark"). Projected from
+# that: 7562 steps × about 4 sub-iterations ≈ 37 core-hours at this 1 ms step, ≈ 140 at the
+# 0.2 ms its 0.1 m car cells need for an acoustic Courant number below 0.7 (1 ms gives 3.4; the
+# validation found 1.36 unstable). Run it on a cluster node (fluid.openfoam.processes,
+# hierarchical split in z; the recipe in docs/openfoam.md).
 extends: coupled_implicit.yaml
 coupling:
   tolerance: 1.0e-4         # above the overset loads' roughness (1e-5 relative, docs/openfoam.md)
