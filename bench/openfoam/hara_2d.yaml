@@ -12,7 +12,7 @@ run:
   dt_s: 0.001
 train:
   speed_m_s: 40.0
-  nose_start_x_m: -20.0     # the OpenFOAM node's 0.3 s start ramp ends 14 m before the portal
+  nose_start_x_m: -20.0     # the OpenFOAM node's 0.3 s start ramp ends with the nose 8 m out
   cars:
     - {name: head, length_m: 25.675}
 tunnel:

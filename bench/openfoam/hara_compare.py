@@ -47,7 +47,7 @@ def read_case(run_dir):
     try:
         train, tunnel, fluid = case["train"], case["tunnel"], case["fluid"]
         cars = train["cars"]
-        return {
+        c = {
             "U": float(train["speed_m_s"]),
             "blockage": float(train["area_m2"]) / float(tunnel["area_m2"]),
             "tunnel_length": float(tunnel["length_m"]),
@@ -58,6 +58,13 @@ def read_case(run_dir):
         }
     except (KeyError, TypeError, ValueError) as e:
         fail(f"{path}: missing or bad key {e}")
+    if not 0 < c["blockage"] < 1:
+        fail(f"{path}: train.area_m2 / tunnel.area_m2 = {c['blockage']:.3f}; Hara's formula needs "
+             "a blockage in (0, 1)")
+    if not (c["U"] > 0 and c["T0"] > 0 and c["p0"] > 0 and c["probes"]):
+        fail(f"{path}: train.speed_m_s and fluid.atmosphere's pressure_pa and temperature_k "
+             "must be positive, and fluid.probes.tunnel must name at least one probe")
+    return c
 
 
 def hara(c):

@@ -138,7 +138,8 @@ fdds::DataWriterQos NodeParticipant::writerQos(TopicQos kind) const {
   // Writer-local, not matched against readers: no heartbeat on every sample of the always-full
   // keep-last history, no event-thread wake-up after every send (docs/writing-a-node.md §QoS).
   q.reliable_writer_qos().disable_heartbeat_piggyback = true;
-  q.reliable_writer_qos().times.nackSupressionDuration = {0, 20000000};
+  q.reliable_writer_qos().times.nackSupressionDuration =
+      q.reliable_writer_qos().times.heartbeatPeriod;
   q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = kind == TopicQos::Stream ? 16 : 1;
