@@ -55,6 +55,7 @@ target_compile_definitions(railcosim_dds PRIVATE
 railcosim_warnings(railcosim_dds)
 
 add_library(railcosim_app STATIC
+  app/ExitWatchdog.cpp
   app/NodeOptions.cpp
   app/ReportErrors.cpp)
 target_include_directories(railcosim_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/app/ExitWatchdog.hpp"
 #include "common/app/NodeOptions.hpp"
 #include "common/config/CaseDocument.hpp"
 #include "common/config/CaseFingerprint.hpp"
@@ -153,8 +154,11 @@ int runCoupler(coupler::app::CommandLine& cl) {
   options.checkpointTag = fingerprint.hash(extendable);
   options.restart = !cl.restartDir.empty();
   options.fromStep = cl.fromStep;
+  app::ExitWatchdog teardown("coupler_node");  // destroyed after the coupler's DDS endpoints
   coupler::dds::CouplerApp coupler(std::move(settings), std::move(options));
-  return coupler.run(app::installStopSignals());
+  const int code = coupler.run(app::installStopSignals());
+  teardown.arm(code);  // run.json and the results are closed: the teardown is bounded
+  return code;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/app/ExitWatchdog.hpp"
 #include "common/app/NodeOptions.hpp"
 #include "common/dds/DdsError.hpp"
 #include "monitor/Command.hpp"
@@ -177,9 +178,14 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv, Monito
 int runCommand(const MonitorOptions& o, const std::atomic<bool>& stop) {
   using namespace railcosim::monitor;
   try {
+    railcosim::app::ExitWatchdog teardown("railcosim-monitor");  // outlives the session
     MonitorSession session(o);
     const CommandLimits limits(o, stop);
-    return subcommand(o.command).make(session, o, std::cout)->run(limits);
+    const auto command = subcommand(o.command).make(session, o, std::cout);
+    const int code = command->run(limits);
+    std::cout.flush();
+    teardown.arm(code);
+    return code;
   } catch (const UsageError& e) {
     std::cerr << "railcosim-monitor: error: " << e.what() << "\n";
     return kExitUsage;

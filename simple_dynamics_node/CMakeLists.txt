@@ -26,6 +26,7 @@ railcosim_warnings(simple_dynamics_config)
 add_executable(simple_dynamics_node
   main.cpp
   app/CommandLine.cpp
+  app/TeardownBound.cpp
   dds/NodeParticipant.cpp
   dds/ProtocolAdapter.cpp
   dds/StatusHeartbeat.cpp)

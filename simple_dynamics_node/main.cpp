@@ -1,6 +1,7 @@
 // simple_dynamics_node: the worked example of a third-party dynamics node (docs/writing-a-node.md),
 // written against docs/protocol.md and the generated IDL types only.
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <iostream>
 
@@ -8,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/CommandLine.hpp"
+#include "app/TeardownBound.hpp"
 #include "config/SettingsError.hpp"
 #include "config/SettingsReader.hpp"
 #include "model/ModelFactory.hpp"
@@ -42,8 +44,11 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   try {
+    sd::app::TeardownBound teardown(std::chrono::seconds(10));  // outlives the adapter
     sd::dds::ProtocolAdapter adapter(cl.adapter);
-    return adapter.run(gStop);
+    const int code = adapter.run(gStop);
+    teardown.start(code);
+    return code;
   } catch (const std::exception& e) {
     std::cerr << "simple_dynamics_node: error: " << e.what() << "\n";
     return 1;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "common/app/ExitWatchdog.hpp"
 #include "common/app/NodeOptions.hpp"
 #include "common/app/ReportErrors.hpp"
 #include "common/dds/SolverNode.hpp"
@@ -26,8 +27,11 @@ int runSolverNode(const NodeOptions& node, typename dds::SolverNode<Model>::Fact
     o.peerTimeout = std::chrono::milliseconds(static_cast<long>(node.peerTimeout_s * 1e3));
     o.answerOn = answerThreadOf(node);
     o.checkpointDir = node.checkpointDir;
+    ExitWatchdog teardown(node.name);  // destroyed after the solver: bounds its DDS teardown
     dds::SolverNode<Model> solver(std::move(o), std::move(factory));
-    return solver.run(installStopSignals());
+    const int code = solver.run(installStopSignals());
+    teardown.arm(code);
+    return code;
   });
 }
 

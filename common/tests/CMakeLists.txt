@@ -13,9 +13,10 @@ gtest_discover_tests(railcosim_common_tests TEST_PREFIX "common." DISCOVERY_TIME
 add_executable(railcosim_common_unit_tests
   CaseDocumentTest.cpp
   ConfigNodeTest.cpp
+  ExitWatchdogTest.cpp
   InputLimitsTest.cpp
   TrustedSendersTest.cpp)
-target_link_libraries(railcosim_common_unit_tests PRIVATE railcosim_config railcosim_dds
+target_link_libraries(railcosim_common_unit_tests PRIVATE railcosim_app railcosim_config railcosim_dds
                                                           GTest::gtest_main)
 target_compile_definitions(railcosim_common_unit_tests PRIVATE
   RAILCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/app/ExitWatchdog.hpp"
 #include "common/app/NodeOptions.hpp"
 #include "common/config/CaseDocument.hpp"
 #include "common/config/ConfigError.hpp"
@@ -82,11 +83,13 @@ struct CouplingBridge::Impl {
     int code = 1;
     std::string reason;
     try {
+      app::ExitWatchdog teardown(node.name);  // destroyed after the solver: bounds its teardown
       dds::SolverNode<core::FluidModel> solver(
           std::move(o), [this](const std::string& text, const std::string& name) {
             return makeModel(text, name);
           });
       code = solver.run(stop);
+      teardown.arm(code);
       if (code != 0) reason = "the fluid node ended with exit code " + std::to_string(code);
     } catch (const std::exception& e) {
       reason = e.what();
