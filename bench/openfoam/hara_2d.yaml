@@ -8,7 +8,7 @@
 # node. bench/openfoam/hara_validation.sh runs both and compares their plateaus with Hara's formula.
 extends: ../../cases/paper/coupled_one_way.yaml
 run:
-  t_end_s: 0.85             # the probes' plateau windows end 0.25 s after the front (0.56 / 0.62 s)
+  t_end_s: 1.0              # fluid_node's windows end 0.25 s after its fronts (0.67 / 0.73 s): at 0.92 / 0.98 s
   dt_s: 0.001
 train:
   speed_m_s: 40.0

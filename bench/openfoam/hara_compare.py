@@ -6,16 +6,18 @@
 
 Each RUN_DIR is a results folder of bench/openfoam/hara_2d*.yaml (timeseries.csv and case.yaml,
 the case as the coupler ran it). For every tunnel probe `<name>_p_pa` of every run: the time the
-gauge pressure first reaches half of Hara's value (the front), and the plateau as the mean gauge
-pressure from 0.03 s to 0.25 s after it - inside the window between the front and the first of
-the expansion from the tail's entry (car length / U later) and the reflection from the exit
-portal (2 (L - x) / c later), which the script checks. Hara's formula (Hara 1961, as given in
+gauge pressure first reaches half of Hara's value (the front), and the plateau: the gauge pressure
+from the end of the front's rise (half the nose's passage, nose_length / 2U, + 0.01 s, at least
+0.03 s) to 0.25 s after it, its mean and the sample furthest from Hara's value (the test is a
+flat plateau: a mean near Hara's value made of pulses and troughs does not pass) - inside the
+window between the front and the first of the expansion from the tail's entry (car length / U
+later) and the reflection from the exit portal (2 (L - x) / c later), which the script checks. Hara's formula (Hara 1961, as given in
 Baker et al., Train Aerodynamics, 2019), one-dimensional, no losses:
 
     dp = rho U^2 / 2 * (1 - (1 - b)^2) / ((1 - M) (M + (1 - b)^2)),  M = U / c,  b = blockage,
 
 with rho and c from fluid.atmosphere (ideal gas, R = 287.05 J/(kg K), gamma = 1.4). Prints a
-table and exits 1 when a plateau is more than --tolerance (relative) from Hara's value, 2 on bad
+table and exits 1 when a plateau sample is more than --tolerance (relative) from Hara's value, 2 on bad
 input; with --check-label only that run's rows count (the others are printed for comparison).
 Needs yaml and (for --plot) matplotlib: Debian python3-yaml, python3-matplotlib.
 """
@@ -52,6 +54,7 @@ def read_case(run_dir):
             "blockage": float(train["area_m2"]) / float(tunnel["area_m2"]),
             "tunnel_length": float(tunnel["length_m"]),
             "train_length": sum(float(c["length_m"]) for c in cars),
+            "nose_length": float(train.get("nose_length_m", 0.0)),
             "p0": float(fluid["atmosphere"]["pressure_pa"]),
             "T0": float(fluid["atmosphere"]["temperature_k"]),
             "probes": {p["name"]: float(p["x_m"]) for p in fluid["probes"]["tunnel"]},
@@ -110,7 +113,7 @@ def main():
     results = []
     worst = 0.0
     print(f"{'run':<12} {'probe':<10} {'x m':>6} {'front s':>8} {'plateau Pa':>11} "
-          f"{'Hara Pa':>9} {'rel.':>7}")
+          f"{'Hara Pa':>9} {'rel.':>7} {'worst':>7}")
     for run, label in zip(a.runs, labels):
         c = read_case(run)
         dp, sound = hara(c)
@@ -121,7 +124,12 @@ def main():
             front = next((ti for ti, pi in zip(t, p) if pi >= 0.5 * dp), None)
             if front is None:
                 fail(f"{run}: probe {name} never reaches half of Hara's {dp:.0f} Pa")
-            lo, hi = front + FRONT_TO_WINDOW_S, front + WINDOW_END_S
+            # The front rises over the nose's passage; the half-value point lies mid-rise.
+            lo = front + max(FRONT_TO_WINDOW_S, 0.5 * c["nose_length"] / c["U"] + 0.01)
+            hi = front + WINDOW_END_S
+            if lo >= hi:
+                fail(f"{run}: probe {name}: the nose's passage ({c['nose_length']} m) leaves no "
+                     f"plateau window before {WINDOW_END_S} s after the front")
             # The plateau ends with the tail's expansion wave or the exit reflection.
             ends = min(c["train_length"] / c["U"], 2 * (c["tunnel_length"] - x) / sound)
             if hi > front + ends:
@@ -133,11 +141,12 @@ def main():
             window = [pi for ti, pi in zip(t, p) if lo <= ti <= hi]
             plateau = sum(window) / len(window)
             rel = plateau / dp - 1
+            furthest = max(window, key=lambda pi: abs(pi / dp - 1)) / dp - 1
             if not a.check_label or label == a.check_label:
-                worst = max(worst, abs(rel))
+                worst = max(worst, abs(furthest))
             results.append((label, name, t, p, dp, front))
             print(f"{label:<12} {name:<10} {x:6.1f} {front:8.3f} {plateau:11.1f} {dp:9.1f} "
-                  f"{rel:+7.3f}")
+                  f"{rel:+7.3f} {furthest:+7.3f}")
     if a.plot:
         import matplotlib
         matplotlib.use("Agg")
@@ -155,7 +164,8 @@ def main():
         fig.savefig(a.plot, dpi=110)
         print(f"plot: {a.plot}")
     checked = f" ({a.check_label})" if a.check_label else ""
-    print(f"largest deviation from Hara{checked}: {worst:.3f} (tolerance {a.tolerance})")
+    print(f"largest deviation of a plateau sample from Hara{checked}: {worst:.3f} "
+          f"(tolerance {a.tolerance})")
     sys.exit(1 if worst > a.tolerance else 0)
 
 
