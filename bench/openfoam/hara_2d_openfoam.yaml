@@ -1,6 +1,6 @@
 # bench/openfoam/hara_2d.yaml (one car at 40 m/s into a 100 m tunnel of 2D blockage 0.5, loads one
 # way) on the OpenFOAM node: laminar overset x-z section, 0.25 m background and car cells, about
-# 53 000 cells, 1700 steps of 0.5 ms: about 14 min on one core of the 2-core machine.
+# 53 000 cells, 2000 steps of 0.5 ms: about 16 min on one core of the 2-core machine.
 extends: hara_2d.yaml
 run:
   # 0.5 ms: acoustic Courant number c dt / dx = 0.68. At 1 ms (1.36) the PIMPLE loop (1 outer
