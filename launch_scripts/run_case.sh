@@ -197,6 +197,7 @@ deadline=$(( SECONDS + timeout_s ))
 coupler_status=""
 coupler_raw=0
 node_died_at=-1
+coupler_stopped=0  # 1: sent SIGTERM after a node died, 2: then SIGKILL
 while :; do
   if ! kill -0 "$coupler_pid" 2>/dev/null; then
     wait "$coupler_pid"; coupler_status=$?
@@ -221,8 +222,14 @@ while :; do
         [ $quiet -eq 1 ] || echo "run_case.sh: node '${names[$i]}' exited; waiting for the coupler" >&2
       fi
     done
-  elif [ $(( SECONDS - node_died_at )) -gt 15 ]; then
+  elif [ $(( SECONDS - node_died_at )) -gt 25 ]; then
+    # TERM was not enough (its own teardown is bounded to 10 s: docs/protocol.md §5).
+    [ $coupler_stopped -eq 2 ] || echo "run_case.sh: the coupler did not end 10 s after SIGTERM; killing it" >&2
+    coupler_stopped=2
+    kill -KILL "$coupler_pid" 2>/dev/null
+  elif [ $(( SECONDS - node_died_at )) -gt 15 ] && [ $coupler_stopped -eq 0 ]; then
     echo "run_case.sh: the coupler did not end 15 s after a node died; stopping it" >&2
+    coupler_stopped=1
     kill -TERM "$coupler_pid" 2>/dev/null
   fi
   nap 0.05
