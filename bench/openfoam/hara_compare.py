@@ -11,14 +11,15 @@ from the end of the front's rise (half the nose's passage, nose_length / 2U, + 0
 0.03 s) to 0.25 s after it, its mean and the sample furthest from Hara's value (the test is a
 flat plateau: a mean near Hara's value made of pulses and troughs does not pass) - inside the
 window between the front and the first of the expansion from the tail's entry (car length / U
-later) and the reflection from the exit portal (2 (L - x) / c later), which the script checks. Hara's formula (Hara 1961, as given in
-Baker et al., Train Aerodynamics, 2019), one-dimensional, no losses:
+later) and the reflection from the exit portal (2 (L - x) / c later), which the script checks.
+Hara's formula (Hara 1961, as given in Baker et al., Train Aerodynamics, 2019), one-dimensional,
+no losses:
 
     dp = rho U^2 / 2 * (1 - (1 - b)^2) / ((1 - M) (M + (1 - b)^2)),  M = U / c,  b = blockage,
 
 with rho and c from fluid.atmosphere (ideal gas, R = 287.05 J/(kg K), gamma = 1.4). Prints a
-table and exits 1 when a plateau sample is more than --tolerance (relative) from Hara's value, 2 on bad
-input; with --check-label only that run's rows count (the others are printed for comparison).
+table and exits 1 when a plateau sample is more than --tolerance (relative) from Hara's value,
+2 on bad input; with --check-label only that run's rows count (the others are printed for comparison).
 Needs yaml and (for --plot) matplotlib: Debian python3-yaml, python3-matplotlib.
 """
 import argparse
@@ -67,6 +68,8 @@ def read_case(run_dir):
     if not (c["U"] > 0 and c["T0"] > 0 and c["p0"] > 0 and c["probes"]):
         fail(f"{path}: train.speed_m_s and fluid.atmosphere's pressure_pa and temperature_k "
              "must be positive, and fluid.probes.tunnel must name at least one probe")
+    if not c["nose_length"] >= 0:
+        fail(f"{path}: train.nose_length_m = {c['nose_length']}; it must be 0 or more")
     return c
 
 

@@ -43,7 +43,9 @@ TEST(ExitWatchdog, ATeardownThatEndsInTimeCancelsItAtOnce) {
   }
   // Destroying it cancels the bound without waiting it out (30 s; allow 5 s for a loaded host).
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
-  // ... and the process goes on: a bound that fired would have ended this test binary.
+  // ... and a cancelled bound never fires: one of 100 ms destroyed at once, then 300 ms waited
+  // (had it fired, _exit(4) would have ended this test binary and the test with it).
+  { ExitWatchdog(std::string("short-node"), 100ms).arm(4); }
   std::this_thread::sleep_for(300ms);
   SUCCEED();
 }

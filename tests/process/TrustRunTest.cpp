@@ -114,19 +114,20 @@ TEST_F(TrustRun, SecondDynamicsNodeJoiningMidRunIsRefusedAndNamed) {
   // Each stage of the script is logged with its time, so that a run that overruns its limit
   // names the process it waited for.
   const std::string stages = (dir_ / "stages.log").string();
-  const std::string stage = "echo \"$(date +%T.%N) ";
+  const auto mark = [&](const std::string& what) {
+    return "echo \"$(date +%T.%N) " + what + "\" >> " + stages + "; ";
+  };
   const std::string script =
       runCaseCommand("trust-second", "second", "2.0") + " & run=$!; " +
       "for i in $(seq 1 400); do n=$(wc -l < " + (out / "timeseries.csv").string() +
       " 2>/dev/null || echo 0); [ \"$n\" -gt 100 ] && break; sleep 0.02; done; " +
       bin("verification_structure_node") + " --run-id trust-second --domain " +
       std::to_string(domain_) + " --name dynamics --idle-timeout 30 > " + intruderLog +
-      " 2>&1 & intruder=$!; " + stage + "intruder started\" >> " + stages + "; " +
-      bin("railcosim-monitor") + " --run-id trust-second --domain " + std::to_string(domain_) +
-      " --duration 1.5 --timeout 3 echo railcosim/status > " + statusLog + " 2>&1; " + stage +
-      "monitor ended: $?\" >> " + stages + "; wait $run; code=$?; " + stage +
-      "run_case.sh ended: $code\" >> " + stages + "; kill $intruder 2>/dev/null; wait $intruder; " +
-      stage + "intruder ended: $?\" >> " + stages + "; exit $code";
+      " 2>&1 & intruder=$!; " + mark("intruder started") + bin("railcosim-monitor") +
+      " --run-id trust-second --domain " + std::to_string(domain_) +
+      " --duration 1.5 --timeout 3 echo railcosim/status > " + statusLog + " 2>&1; " +
+      mark("monitor ended: $?") + "wait $run; code=$?; " + mark("run_case.sh ended: $code") +
+      "kill $intruder 2>/dev/null; wait $intruder; " + mark("intruder ended: $?") + "exit $code";
   const auto r = runCommand(script, 120);
   ASSERT_EQ(r.exitCode, 0) << r.output << "\nstages:\n"
                            << slurp(stages) << "intruder:\n"

@@ -219,7 +219,7 @@ TEST_F(VerificationRun, KillingANodeEndsTheRunWithinEightSecondsNamingIt) {
               << slurp(fs::path(out) / "logs/dynamics.log");
   }
   ASSERT_GE(coupler_s, 0.0);
-  EXPECT_LE(coupler_s, 8.0) << slurp(fs::path(out) / "logs/coupler.log");
+  EXPECT_LE(coupler_s, 8.0);  // the logs are printed above when it took more than 5 s
   std::ifstream res(dir_ / "runner.txt");
   int code = 0;
   res >> code;
